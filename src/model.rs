@@ -1,0 +1,245 @@
+//! The equations of motion, M ẍ + C ẋ + K x = −M·1·u(t), in coordinates relative to the seat.
+//!
+//! u is the seat acceleration plus gravity (zero by default, as in the paper). Without a cushion
+//! the pelvis is strapped rigidly to the seat and the unknowns are the 25 bodies above it; with
+//! the cushion option the pelvis rides on a spring-damper and becomes a 26th unknown.
+
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+use crate::Error;
+use crate::subject::{BODY_COUNT, DISC_COUNT, Subject, require_non_negative, require_positive};
+use crate::tridiagonal::SymmetricTridiagonal;
+
+/// A linear seat cushion (buttock tissue) between the seat and the pelvis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cushion {
+    /// N/m
+    pub stiffness: f64,
+    /// N·s/m
+    pub damping: f64,
+}
+
+impl Cushion {
+    /// Van Toen et al. (2012), mean buttock-tissue stiffness and damping under vertical impact.
+    pub const VAN_TOEN_MEAN: Cushion = Cushion {
+        stiffness: 180.5e3,
+        damping: 3.13e3,
+    };
+}
+
+/// Extensions beyond the paper; the default is the paper's model.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ModelOptions {
+    pub cushion: Option<Cushion>,
+    /// Gravity along the spine (m/s²); the model starts from static equilibrium under it.
+    pub gravity: f64,
+}
+
+/// Standard gravity (m/s²).
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+#[derive(Debug, Clone)]
+pub struct SpineModel {
+    subject: Subject,
+    options: ModelOptions,
+    /// Masses of the moving bodies (kg).
+    mass: Vec<f64>,
+    /// Disc stiffness only (the part β multiplies).
+    spine_stiffness: SymmetricTridiagonal,
+    stiffness: SymmetricTridiagonal,
+    damping: SymmetricTridiagonal,
+}
+
+/// Undamped modes of the model with their Rayleigh damping ratios.
+#[derive(Debug, Clone)]
+pub struct Modes {
+    /// Natural frequencies (Hz), ascending.
+    pub frequencies_hz: Vec<f64>,
+    /// Mass-normalised mode shapes, one column per mode.
+    pub shapes: DMatrix<f64>,
+    /// Modal damping ratios φᵀCφ / (2ω) (exact for Rayleigh damping; with a cushion, the
+    /// diagonal of the non-proportional modal damping matrix).
+    pub damping_ratios: Vec<f64>,
+}
+
+impl SpineModel {
+    pub fn new(subject: Subject, options: ModelOptions) -> Result<Self, Error> {
+        subject.validate()?;
+        if !(options.gravity.is_finite() && options.gravity >= 0.0) {
+            return Err(Error::InvalidParameter(format!(
+                "gravity must be finite and non-negative, got {}",
+                options.gravity
+            )));
+        }
+        if let Some(c) = options.cushion {
+            require_positive("cushion.k", c.stiffness)
+                .and(require_non_negative("cushion.c", c.damping))
+                .map_err(|e| Error::InvalidParameter(e.to_string()))?;
+        }
+        let n = if options.cushion.is_some() {
+            BODY_COUNT
+        } else {
+            DISC_COUNT
+        };
+        let mass = subject.masses[..n].to_vec();
+        let mut spine = SymmetricTridiagonal {
+            diagonal: vec![0.0; n],
+            off_diagonal: vec![0.0; n - 1],
+        };
+        for (j, &k) in subject.stiffnesses.iter().enumerate() {
+            spine.diagonal[j] += k;
+            if j + 1 < n {
+                spine.diagonal[j + 1] += k;
+                spine.off_diagonal[j] = -k;
+            }
+        }
+        let mut stiffness = spine.clone();
+        let mut damping = spine
+            .scaled(subject.beta)
+            .plus_scaled_diagonal(&mass, subject.alpha);
+        if let Some(c) = options.cushion {
+            stiffness.diagonal[n - 1] += c.stiffness;
+            damping.diagonal[n - 1] += c.damping;
+        }
+        Ok(Self {
+            subject,
+            options,
+            mass,
+            spine_stiffness: spine,
+            stiffness,
+            damping,
+        })
+    }
+
+    /// The paper's model: its subject, rigid seat, no gravity.
+    pub fn paper() -> Self {
+        Self::new(Subject::paper(), ModelOptions::default()).expect("the paper's data are valid")
+    }
+
+    /// Number of degrees of freedom (25, or 26 with a cushion).
+    pub fn dof(&self) -> usize {
+        self.mass.len()
+    }
+
+    pub fn subject(&self) -> &Subject {
+        &self.subject
+    }
+
+    pub fn options(&self) -> &ModelOptions {
+        &self.options
+    }
+
+    pub fn masses(&self) -> &[f64] {
+        &self.mass
+    }
+
+    pub fn stiffness(&self) -> &SymmetricTridiagonal {
+        &self.stiffness
+    }
+
+    pub fn damping(&self) -> &SymmetricTridiagonal {
+        &self.damping
+    }
+
+    pub fn spine_stiffness(&self) -> &SymmetricTridiagonal {
+        &self.spine_stiffness
+    }
+
+    pub fn mass_matrix(&self) -> DMatrix<f64> {
+        DMatrix::from_diagonal(&DVector::from_column_slice(&self.mass))
+    }
+
+    pub fn stiffness_matrix(&self) -> DMatrix<f64> {
+        self.stiffness.to_dense()
+    }
+
+    pub fn damping_matrix(&self) -> DMatrix<f64> {
+        self.damping.to_dense()
+    }
+
+    /// First-order form ṡ = A s + B u with s = (x, ẋ).
+    pub fn state_space(&self) -> (DMatrix<f64>, DVector<f64>) {
+        let n = self.dof();
+        let inv_m = DMatrix::from_diagonal(&DVector::from_iterator(
+            n,
+            self.mass.iter().map(|m| 1.0 / m),
+        ));
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        a.view_mut((0, n), (n, n)).fill_with_identity();
+        a.view_mut((n, 0), (n, n))
+            .copy_from(&(-&inv_m * self.stiffness_matrix()));
+        a.view_mut((n, n), (n, n))
+            .copy_from(&(-&inv_m * self.damping_matrix()));
+        let mut b = DVector::zeros(2 * n);
+        b.rows_mut(n, n).fill(-1.0);
+        (a, b)
+    }
+
+    /// Relative accelerations ẍ = −M⁻¹(K x + C ẋ) − u.
+    pub fn acceleration(&self, x: &[f64], v: &[f64], u: f64, out: &mut [f64]) {
+        let mut damping_force = vec![0.0; self.dof()];
+        self.stiffness.mul_vec(x, out);
+        self.damping.mul_vec(v, &mut damping_force);
+        for ((a, c), m) in out.iter_mut().zip(&damping_force).zip(&self.mass) {
+            *a = -(*a + c) / m - u;
+        }
+    }
+
+    /// Static displacement under a constant excitation u: K x = −M·1·u.
+    pub fn static_displacement(&self, u: f64) -> Vec<f64> {
+        let mut x: Vec<f64> = self.mass.iter().map(|m| -m * u).collect();
+        self.stiffness
+            .factor()
+            .expect("K of a chain tied to the seat is positive definite")
+            .solve_in_place(&mut x);
+        x
+    }
+
+    /// Undamped natural frequencies, mass-normalised shapes and modal damping ratios, from the
+    /// symmetric form M^-½ K M^-½.
+    pub fn modes(&self) -> Modes {
+        let n = self.dof();
+        let inv_sqrt_m = DVector::from_iterator(n, self.mass.iter().map(|m| 1.0 / m.sqrt()));
+        let scale = |a: DMatrix<f64>| {
+            DMatrix::from_fn(n, n, |i, j| a[(i, j)] * inv_sqrt_m[i] * inv_sqrt_m[j])
+        };
+        let eigen = SymmetricEigen::new(scale(self.stiffness_matrix()));
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+        let omega: Vec<f64> = order.iter().map(|&i| eigen.eigenvalues[i].sqrt()).collect();
+        let shapes = DMatrix::from_fn(n, n, |r, c| {
+            eigen.eigenvectors[(r, order[c])] * inv_sqrt_m[r]
+        });
+        let modal_damping = shapes.transpose() * self.damping_matrix() * &shapes;
+        Modes {
+            frequencies_hz: omega.iter().map(|w| w / std::f64::consts::TAU).collect(),
+            damping_ratios: (0..n)
+                .map(|i| modal_damping[(i, i)] / (2.0 * omega[i]))
+                .collect(),
+            shapes,
+        }
+    }
+}
+
+/// Rayleigh coefficients (α, β) giving damping ratio ζ₁ at f₁ and ζ₂ at f₂ (Hz), from
+/// ζ(ω) = α/(2ω) + βω/2.
+pub fn rayleigh_coefficients(
+    f1: f64,
+    zeta1: f64,
+    f2: f64,
+    zeta2: f64,
+) -> Result<(f64, f64), Error> {
+    let valid = [f1, zeta1, f2, zeta2]
+        .iter()
+        .all(|v| v.is_finite() && *v >= 0.0);
+    if !valid || f1 <= 0.0 || f2 <= 0.0 || f1 == f2 {
+        return Err(Error::InvalidParameter(format!(
+            "Rayleigh fit needs two distinct positive frequencies and non-negative ratios, got \
+             f1={f1}, zeta1={zeta1}, f2={f2}, zeta2={zeta2}"
+        )));
+    }
+    let (w1, w2) = (std::f64::consts::TAU * f1, std::f64::consts::TAU * f2);
+    let beta = 2.0 * (zeta2 * w2 - zeta1 * w1) / (w2 * w2 - w1 * w1);
+    let alpha = 2.0 * zeta1 * w1 - beta * w1 * w1;
+    Ok((alpha, beta))
+}

@@ -1,0 +1,202 @@
+//! What an engineer reads off the model, named and signed as in MODEL.md.
+
+use crate::dri::dri_of;
+use crate::model::SpineModel;
+use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES};
+
+/// One named output quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    /// `<disc>.compression` (m), positive when the disc shortens.
+    Compression(usize),
+    /// `<disc>.force` (N), axial, positive in compression.
+    DiscForce(usize),
+    /// `<body>.force` (N), net force m (ẍ + a) on the body.
+    BodyForce(usize),
+    /// `seat_force` (N), force of the seat on the occupant.
+    SeatForce,
+    /// `head_acceleration` (m/s²), absolute, positive up.
+    HeadAcceleration,
+    /// `DRI`, Dynamic Response Index.
+    Dri,
+    /// `DRI_max`, running maximum of DRI.
+    DriMax,
+    /// `cushion.compression` (m), only with a cushion.
+    CushionCompression,
+}
+
+impl Quantity {
+    /// Every output in canonical order; `cushion.compression` only when there is a cushion.
+    pub fn all(with_cushion: bool) -> Vec<Quantity> {
+        let mut all: Vec<Quantity> = (0..DISC_COUNT).map(Quantity::Compression).collect();
+        all.extend((0..DISC_COUNT).map(Quantity::DiscForce));
+        all.extend((0..BODY_COUNT).map(Quantity::BodyForce));
+        all.extend([
+            Quantity::SeatForce,
+            Quantity::HeadAcceleration,
+            Quantity::Dri,
+            Quantity::DriMax,
+        ]);
+        if with_cushion {
+            all.push(Quantity::CushionCompression);
+        }
+        all
+    }
+
+    pub fn name(self) -> String {
+        match self {
+            Quantity::Compression(j) => format!("{}.compression", DISC_NAMES[j]),
+            Quantity::DiscForce(j) => format!("{}.force", DISC_NAMES[j]),
+            Quantity::BodyForce(i) => format!("{}.force", BODY_NAMES[i]),
+            Quantity::SeatForce => "seat_force".into(),
+            Quantity::HeadAcceleration => "head_acceleration".into(),
+            Quantity::Dri => "DRI".into(),
+            Quantity::DriMax => "DRI_max".into(),
+            Quantity::CushionCompression => "cushion.compression".into(),
+        }
+    }
+
+    pub fn parse(name: &str) -> Option<Quantity> {
+        match name {
+            "seat_force" => return Some(Quantity::SeatForce),
+            "head_acceleration" => return Some(Quantity::HeadAcceleration),
+            "DRI" => return Some(Quantity::Dri),
+            "DRI_max" => return Some(Quantity::DriMax),
+            "cushion.compression" => return Some(Quantity::CushionCompression),
+            _ => {}
+        }
+        let (level, what) = name.split_once('.')?;
+        let disc = DISC_NAMES.iter().position(|d| *d == level);
+        let body = BODY_NAMES.iter().position(|b| *b == level);
+        match (what, disc, body) {
+            ("compression", Some(j), _) => Some(Quantity::Compression(j)),
+            ("force", Some(j), _) => Some(Quantity::DiscForce(j)),
+            ("force", _, Some(i)) => Some(Quantity::BodyForce(i)),
+            _ => None,
+        }
+    }
+
+    /// SI unit of the quantity ("1" for dimensionless).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Compression(_) | Quantity::CushionCompression => "m",
+            Quantity::DiscForce(_) | Quantity::BodyForce(_) | Quantity::SeatForce => "N",
+            Quantity::HeadAcceleration => "m/s2",
+            Quantity::Dri | Quantity::DriMax => "1",
+        }
+    }
+}
+
+/// All outputs at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    pub compression: [f64; DISC_COUNT],
+    pub disc_force: [f64; DISC_COUNT],
+    pub body_force: [f64; BODY_COUNT],
+    pub seat_force: f64,
+    pub head_acceleration: f64,
+    pub dri: f64,
+    pub dri_max: f64,
+    pub cushion_compression: f64,
+}
+
+impl Outputs {
+    /// Outputs of `model` in state (x, ẋ) under seat acceleration `a`, with the DRI model's
+    /// deflection and running maximum.
+    ///
+    /// The seat force is summed along its load path (the lowest disc or the cushion, the
+    /// mass-proportional dampers' reactions on the seat frame, and the pelvis inertia when it is
+    /// strapped to the seat), so that momentum balance is a real check on it.
+    pub fn evaluate(
+        model: &SpineModel,
+        x: &[f64],
+        v: &[f64],
+        a: f64,
+        dri_deflection: f64,
+        dri_max: f64,
+    ) -> Outputs {
+        let subject = model.subject();
+        let n = model.dof();
+        let g = model.options().gravity;
+        let mut relative_acceleration = vec![0.0; n];
+        model.acceleration(x, v, a + g, &mut relative_acceleration);
+        // Displacement and velocity relative to the seat of body i (the pelvis is 0 when rigid).
+        let position = |i: usize| if i < n { x[i] } else { 0.0 };
+        let velocity = |i: usize| if i < n { v[i] } else { 0.0 };
+
+        let mut compression = [0.0; DISC_COUNT];
+        let mut disc_force = [0.0; DISC_COUNT];
+        for j in 0..DISC_COUNT {
+            compression[j] = position(j + 1) - position(j);
+            let rate = velocity(j + 1) - velocity(j);
+            disc_force[j] = subject.stiffnesses[j] * (compression[j] + subject.beta * rate);
+        }
+        let mut body_force = [0.0; BODY_COUNT];
+        for (i, f) in body_force.iter_mut().enumerate() {
+            let relative = relative_acceleration.get(i).copied().unwrap_or(0.0);
+            *f = subject.masses[i] * (relative + a);
+        }
+        let damper_reaction: f64 = model
+            .masses()
+            .iter()
+            .zip(v)
+            .map(|(m, vi)| subject.alpha * m * vi)
+            .sum();
+        let (seat_force, cushion_compression) = match model.options().cushion {
+            Some(c) => {
+                let compression = -x[n - 1];
+                let force = c.stiffness * compression - c.damping * v[n - 1];
+                (force - damper_reaction, compression)
+            }
+            None => {
+                let pelvis = subject.masses[BODY_COUNT - 1] * (a + g);
+                (disc_force[DISC_COUNT - 1] - damper_reaction + pelvis, 0.0)
+            }
+        };
+        Outputs {
+            compression,
+            disc_force,
+            body_force,
+            seat_force,
+            head_acceleration: relative_acceleration[0] + a,
+            dri: dri_of(dri_deflection),
+            dri_max,
+            cushion_compression,
+        }
+    }
+
+    pub fn get(&self, quantity: Quantity) -> f64 {
+        match quantity {
+            Quantity::Compression(j) => self.compression[j],
+            Quantity::DiscForce(j) => self.disc_force[j],
+            Quantity::BodyForce(i) => self.body_force[i],
+            Quantity::SeatForce => self.seat_force,
+            Quantity::HeadAcceleration => self.head_acceleration,
+            Quantity::Dri => self.dri,
+            Quantity::DriMax => self.dri_max,
+            Quantity::CushionCompression => self.cushion_compression,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_parse_back_to_their_quantity() {
+        let all = Quantity::all(true);
+        assert_eq!(all.len(), 25 * 2 + 26 + 5);
+        for q in all {
+            assert_eq!(Quantity::parse(&q.name()), Some(q), "{}", q.name());
+        }
+        assert_eq!(
+            Quantity::parse("L5_S1.compression"),
+            Some(Quantity::Compression(24))
+        );
+        assert_eq!(Quantity::parse("T1.force"), Some(Quantity::BodyForce(8)));
+        assert_eq!(Quantity::parse("T1.compression"), None);
+        assert_eq!(Quantity::parse("T13.force"), None);
+        assert_eq!(Quantity::parse("seat_acceleration"), None);
+    }
+}

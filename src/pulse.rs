@@ -1,0 +1,166 @@
+//! Seat acceleration pulses: the paper's ramp, or a table read from a CSV file.
+
+use std::path::Path;
+
+use crate::Error;
+use crate::model::STANDARD_GRAVITY;
+
+/// Unit of the acceleration column of a pulse file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AccelerationUnit {
+    MetresPerSecondSquared,
+    StandardGravity,
+}
+
+/// Seat acceleration a(t) (m/s², positive up), zero before it starts and after it ends.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Pulse {
+    /// a = k₀ t for 0 ≤ t ≤ t_c, then 0.
+    Ramp { rate: f64, duration: f64 },
+    /// Linear interpolation between samples (strictly increasing times).
+    Table {
+        time: Vec<f64>,
+        acceleration: Vec<f64>,
+    },
+}
+
+impl Pulse {
+    /// The paper's ramp lifting the seat by `height` in `critical_time`.
+    pub fn ramp(height: f64, critical_time: f64) -> Result<Pulse, Error> {
+        let rate = crate::ejection::ramp_rate(height, critical_time)?;
+        Ok(Pulse::Ramp {
+            rate,
+            duration: critical_time,
+        })
+    }
+
+    pub fn table(time: Vec<f64>, acceleration: Vec<f64>) -> Result<Pulse, Error> {
+        if time.len() != acceleration.len() || time.len() < 2 {
+            return Err(Error::InvalidPulse(format!(
+                "a pulse needs at least two samples with one acceleration per time, got {} times \
+                 and {} accelerations",
+                time.len(),
+                acceleration.len()
+            )));
+        }
+        if let Some(i) =
+            (0..time.len()).find(|&i| !time[i].is_finite() || !acceleration[i].is_finite())
+        {
+            return Err(Error::InvalidPulse(format!(
+                "sample {} is not finite",
+                i + 1
+            )));
+        }
+        if let Some(i) = (1..time.len()).find(|&i| time[i] <= time[i - 1]) {
+            return Err(Error::InvalidPulse(format!(
+                "times must increase strictly: sample {} at {} s follows {} s",
+                i + 1,
+                time[i],
+                time[i - 1]
+            )));
+        }
+        if time[0] < 0.0 {
+            return Err(Error::InvalidPulse(format!(
+                "the pulse starts at {} s, before t = 0",
+                time[0]
+            )));
+        }
+        Ok(Pulse::Table { time, acceleration })
+    }
+
+    /// Reads a CSV of time (s) and acceleration, with a header row, as the first two columns.
+    pub fn from_csv(path: &Path, unit: AccelerationUnit) -> Result<Pulse, Error> {
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_path(path)
+            .map_err(|e| Error::Io(format!("cannot read pulse file {}: {e}", path.display())))?;
+        let scale = match unit {
+            AccelerationUnit::MetresPerSecondSquared => 1.0,
+            AccelerationUnit::StandardGravity => STANDARD_GRAVITY,
+        };
+        let (mut time, mut acceleration) = (Vec::new(), Vec::new());
+        for (row, record) in reader.records().enumerate() {
+            let line = row + 2;
+            let record = record
+                .map_err(|e| Error::InvalidPulse(format!("{} line {line}: {e}", path.display())))?;
+            let field = |i: usize, what: &str| -> Result<f64, Error> {
+                let text = record.get(i).ok_or_else(|| {
+                    Error::InvalidPulse(format!("{} line {line}: no {what} column", path.display()))
+                })?;
+                text.parse::<f64>().map_err(|_| {
+                    Error::InvalidPulse(format!(
+                        "{} line {line}: {what} `{text}` is not a number",
+                        path.display()
+                    ))
+                })
+            };
+            time.push(field(0, "time")?);
+            acceleration.push(field(1, "acceleration")? * scale);
+        }
+        Pulse::table(time, acceleration)
+            .map_err(|e| Error::InvalidPulse(format!("{}: {e}", path.display())))
+    }
+
+    /// Times where a(t) has a kink or a jump: the integrator steps to them.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            Pulse::Ramp { duration, .. } => vec![0.0, *duration],
+            Pulse::Table { time, .. } => time.clone(),
+        }
+    }
+
+    /// a(t⁻): the limit from the left (the value at the end of a step ending at t).
+    pub fn left_value(&self, t: f64) -> f64 {
+        match self {
+            Pulse::Ramp { rate, duration } => {
+                if t > 0.0 && t <= *duration {
+                    rate * t
+                } else {
+                    0.0
+                }
+            }
+            Pulse::Table { time, acceleration } => {
+                if t <= time[0] || t > time[time.len() - 1] {
+                    0.0
+                } else {
+                    interpolate(time, acceleration, t)
+                }
+            }
+        }
+    }
+
+    /// a(t⁺): the limit from the right (the value at the start of a step starting at t).
+    pub fn right_value(&self, t: f64) -> f64 {
+        match self {
+            Pulse::Ramp { rate, duration } => {
+                if t >= 0.0 && t < *duration {
+                    rate * t
+                } else {
+                    0.0
+                }
+            }
+            Pulse::Table { time, acceleration } => {
+                if t < time[0] || t >= time[time.len() - 1] {
+                    0.0
+                } else {
+                    interpolate(time, acceleration, t)
+                }
+            }
+        }
+    }
+
+    /// Time of the last non-zero part of the pulse.
+    pub fn end_time(&self) -> f64 {
+        match self {
+            Pulse::Ramp { duration, .. } => *duration,
+            Pulse::Table { time, .. } => time[time.len() - 1],
+        }
+    }
+}
+
+fn interpolate(time: &[f64], value: &[f64], t: f64) -> f64 {
+    let i = time.partition_point(|&s| s <= t).clamp(1, time.len() - 1);
+    let w = (t - time[i - 1]) / (time[i] - time[i - 1]);
+    value[i - 1] + w * (value[i] - value[i - 1])
+}

@@ -1,0 +1,273 @@
+//! Stepping the model through time: the interface both the CLI and the FMU drive.
+
+use nalgebra::DVector;
+
+use crate::Error;
+use crate::dri::dri_integrator;
+use crate::lti::ExactIntegrator;
+use crate::model::SpineModel;
+use crate::newmark::{NewmarkIntegrator, NewmarkParameters};
+use crate::outputs::Outputs;
+use crate::pulse::Pulse;
+
+/// How the spine's equations are integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Solver {
+    /// Matrix exponential of the augmented system: exact for a piecewise-linear input.
+    Exact,
+    /// Newmark-β, sub-stepped so no internal step exceeds `max_step` (s).
+    Newmark {
+        parameters: NewmarkParameters,
+        max_step: f64,
+    },
+}
+
+impl Solver {
+    /// Average-acceleration Newmark with at most `max_step` per internal step.
+    pub fn newmark(max_step: f64) -> Solver {
+        Solver::Newmark {
+            parameters: NewmarkParameters::default(),
+            max_step,
+        }
+    }
+}
+
+/// Everything that evolves: the spine's relative displacements and velocities, the DRI model,
+/// and time. Copying it out and back in is how an FMU saves and restores its state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub time: f64,
+    /// Displacement of each moving body relative to the seat (m), positive up.
+    pub x: Vec<f64>,
+    /// Velocity relative to the seat (m/s).
+    pub v: Vec<f64>,
+    /// DRI model deflection (m) and its rate (m/s).
+    pub dri: [f64; 2],
+    pub dri_max: f64,
+}
+
+#[derive(Debug, Clone)]
+enum Integrator {
+    Exact {
+        integrator: ExactIntegrator,
+        state: DVector<f64>,
+    },
+    Newmark {
+        integrator: NewmarkIntegrator,
+        max_step: f64,
+    },
+}
+
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    model: SpineModel,
+    integrator: Integrator,
+    dri: ExactIntegrator,
+    state: State,
+}
+
+impl Simulation {
+    pub fn new(model: SpineModel, solver: Solver) -> Result<Self, Error> {
+        let n = model.dof();
+        let integrator = match solver {
+            Solver::Exact => {
+                let (a, b) = model.state_space();
+                Integrator::Exact {
+                    integrator: ExactIntegrator::new(a, b),
+                    state: DVector::zeros(2 * n),
+                }
+            }
+            Solver::Newmark {
+                parameters,
+                max_step,
+            } => {
+                if !(max_step.is_finite() && max_step > 0.0) {
+                    return Err(Error::InvalidParameter(format!(
+                        "Newmark step must be finite and positive, got {max_step}"
+                    )));
+                }
+                Integrator::Newmark {
+                    integrator: NewmarkIntegrator::new(parameters, n)?,
+                    max_step,
+                }
+            }
+        };
+        let state = Self::initial_state(&model);
+        Ok(Self {
+            model,
+            integrator,
+            dri: dri_integrator(),
+            state,
+        })
+    }
+
+    /// At rest, in static equilibrium under the model's gravity (x = 0 without gravity).
+    pub fn initial_state(model: &SpineModel) -> State {
+        let n = model.dof();
+        State {
+            time: 0.0,
+            x: model.static_displacement(model.options().gravity),
+            v: vec![0.0; n],
+            dri: [0.0; 2],
+            dri_max: 0.0,
+        }
+    }
+
+    pub fn model(&self) -> &SpineModel {
+        &self.model
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Replaces the state (restoring a saved one); its sizes must fit the model.
+    pub fn set_state(&mut self, state: State) -> Result<(), Error> {
+        let n = self.model.dof();
+        if state.x.len() != n || state.v.len() != n {
+            return Err(Error::InvalidState(format!(
+                "state has {} displacements and {} velocities, the model {n} degrees of freedom",
+                state.x.len(),
+                state.v.len()
+            )));
+        }
+        let mut values = state.x.iter().chain(&state.v).chain(&state.dri);
+        if !state.time.is_finite() || !state.dri_max.is_finite() || !values.all(|v| v.is_finite()) {
+            return Err(Error::InvalidState("state holds a non-finite value".into()));
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// Back to the initial state at t = 0 (cached discretisations are kept).
+    pub fn reset(&mut self) {
+        self.state = Self::initial_state(&self.model);
+    }
+
+    /// Advances by `h` with the seat acceleration going linearly from `a_start` to `a_end`.
+    pub fn advance(&mut self, h: f64, a_start: f64, a_end: f64) -> Result<(), Error> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::InvalidInput(format!(
+                "step size must be finite and positive, got {h}"
+            )));
+        }
+        if !(a_start.is_finite() && a_end.is_finite()) {
+            return Err(Error::InvalidInput(format!(
+                "seat acceleration must be finite, got {a_start} → {a_end}"
+            )));
+        }
+        let g = self.model.options().gravity;
+        let n = self.model.dof();
+        let state = &mut self.state;
+        match &mut self.integrator {
+            Integrator::Exact {
+                integrator,
+                state: s,
+            } => {
+                s.rows_mut(0, n).copy_from_slice(&state.x);
+                s.rows_mut(n, n).copy_from_slice(&state.v);
+                integrator.advance(s, h, a_start + g, a_end + g);
+                state.x.copy_from_slice(s.rows(0, n).as_slice());
+                state.v.copy_from_slice(s.rows(n, n).as_slice());
+            }
+            Integrator::Newmark {
+                integrator,
+                max_step,
+            } => {
+                let substeps = (h / *max_step * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+                let dt = h / substeps as f64;
+                let input = |k: usize| a_start + (a_end - a_start) * k as f64 / substeps as f64 + g;
+                for k in 0..substeps {
+                    integrator.advance(
+                        &self.model,
+                        &mut state.x,
+                        &mut state.v,
+                        dt,
+                        input(k),
+                        input(k + 1),
+                    );
+                }
+            }
+        }
+        let mut dri = DVector::from_column_slice(&state.dri);
+        self.dri.advance(&mut dri, h, a_start, a_end);
+        state.dri = [dri[0], dri[1]];
+        state.dri_max = state.dri_max.max(crate::dri::dri_of(dri[0]));
+        state.time += h;
+        Ok(())
+    }
+
+    /// Outputs at the current state with seat acceleration `a` at this instant.
+    pub fn outputs(&self, a: f64) -> Outputs {
+        Outputs::evaluate(
+            &self.model,
+            &self.state.x,
+            &self.state.v,
+            a,
+            self.state.dri[0],
+            self.state.dri_max,
+        )
+    }
+}
+
+/// A whole run sampled on a uniform grid.
+#[derive(Debug, Clone)]
+pub struct History {
+    pub time: Vec<f64>,
+    pub seat_acceleration: Vec<f64>,
+    pub outputs: Vec<Outputs>,
+}
+
+/// Simulates `pulse` from 0 to `stop_time`, sampling every `step`. Steps are split at the pulse's
+/// breakpoints so that the piecewise-linear input is followed exactly.
+pub fn simulate(
+    model: SpineModel,
+    solver: Solver,
+    pulse: &Pulse,
+    stop_time: f64,
+    step: f64,
+) -> Result<History, Error> {
+    if !(stop_time.is_finite() && stop_time > 0.0 && step.is_finite() && step > 0.0) {
+        return Err(Error::InvalidParameter(format!(
+            "stop time and step must be finite and positive, got {stop_time} and {step}"
+        )));
+    }
+    let samples = (stop_time / step).round() as usize;
+    if samples == 0 || ((samples as f64) * step - stop_time).abs() > 1e-9 * stop_time {
+        return Err(Error::InvalidParameter(format!(
+            "stop time {stop_time} s is not a whole number of steps of {step} s"
+        )));
+    }
+    let breakpoints = pulse.breakpoints();
+    let mut sim = Simulation::new(model, solver)?;
+    let mut history = History {
+        time: Vec::with_capacity(samples + 1),
+        seat_acceleration: Vec::with_capacity(samples + 1),
+        outputs: Vec::with_capacity(samples + 1),
+    };
+    let mut record = |sim: &Simulation, t: f64| {
+        let a = pulse.left_value(t);
+        history.time.push(t);
+        history.seat_acceleration.push(a);
+        history.outputs.push(sim.outputs(a));
+    };
+    record(&sim, 0.0);
+    for k in 0..samples {
+        let (t0, t1) = (k as f64 * step, (k + 1) as f64 * step);
+        let mut t = t0;
+        for &b in breakpoints.iter().filter(|&&b| b > t0 && b < t1) {
+            // Only split where the breakpoint is not a rounding hair from a step boundary.
+            if b - t > 1e-12 * step && t1 - b > 1e-12 * step {
+                sim.advance(b - t, pulse.right_value(t), pulse.left_value(b))?;
+                t = b;
+            }
+        }
+        sim.advance(t1 - t, pulse.right_value(t), pulse.left_value(t1))?;
+        record(&sim, t1);
+    }
+    Ok(history)
+}
