@@ -1,0 +1,195 @@
+"""An independent Python implementation of the spine model (MODEL.md), for checking the FMU.
+
+Nothing here is shared with the Rust core: the paper's tables are typed in again, M, K and C are
+assembled densely, the response is the matrix exponential of the augmented state-space system
+(exact for an input that is linear over each step), and the outputs follow MODEL.md's formulas,
+the seat force by momentum balance rather than along its load path.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.linalg import expm
+
+BODIES = ["Head"] + [f"C{i}" for i in range(1, 8)] + [f"T{i}" for i in range(1, 13)] \
+    + [f"L{i}" for i in range(1, 6)] + ["Pelvis"]
+DISCS = [f"{BODIES[j]}_{BODIES[j + 1]}" for j in range(24)] + ["L5_S1"]
+
+# Paper Table I, translational masses (kg), Head .. Pelvis.
+MASSES = [4.5, 0.815, 0.815, 0.815, 0.815, 0.815, 0.9, 1.2, 2.114, 1.829, 1.915, 1.819, 1.93,
+          1.948, 1.308, 1.326, 1.417, 1.352, 0.3184, 0.3329, 0.2842, 0.3420, 0.4325, 0.5621,
+          0.4659, 16.877]
+# Paper Table II, axial stiffness k_x (1e6 N/m), Head_C1 .. L5_S1.
+STIFFNESSES = [k * 1e6 for k in [0.55, 0.33, 0.7, 0.76, 0.794, 0.967, 1.014, 1.334, 0.7, 1.2, 1.5,
+                                 2.1, 1.9, 1.8, 1.5, 1.5, 1.5, 1.5, 1.5, 1.8, 2.13, 2.0, 2.0, 1.87,
+                                 1.47]]
+ALPHA = 19.475
+BETA = 2.65e-3
+G = 9.80665
+DRI_OMEGA = 52.9
+DRI_ZETA = 0.224
+
+OUTPUTS = [f"{d}.compression" for d in DISCS] + [f"{d}.force" for d in DISCS] \
+    + [f"{b}.force" for b in BODIES] + ["seat_force", "head_acceleration", "DRI", "DRI_max"]
+FEEDTHROUGH = {"Pelvis.force", "seat_force"}
+
+
+def paper_ramp(height: float = 2.0, critical_time: float = 0.25) -> tuple[float, float]:
+    """The paper's pulse a(t) = k0 t for t <= t_c, k0 = 6H/t_c^3: returns (k0, t_c)."""
+    return 6.0 * height / critical_time ** 3, critical_time
+
+
+@dataclass
+class Subject:
+    masses: list = field(default_factory=lambda: list(MASSES))
+    stiffnesses: list = field(default_factory=lambda: list(STIFFNESSES))
+    alpha: float = ALPHA
+    beta: float = BETA
+    gravity: float = 0.0
+    cushion: tuple | None = None  # (k N/m, c N s/m)
+
+
+class SpineModel:
+    """M x'' + C x' + K x = -M 1 (a + g), x relative to the seat."""
+
+    def __init__(self, subject: Subject | None = None):
+        s = subject or Subject()
+        self.s = s
+        n = 26 if s.cushion else 25
+        self.n = n
+        m = np.array(s.masses[:n], dtype=float)
+        k_spine = np.zeros((n, n))
+        for j, k in enumerate(s.stiffnesses):
+            # disc j joins body j (above) and body j+1 (below); body 25 (pelvis) is the seat
+            # itself unless it rides on a cushion.
+            k_spine[j, j] += k
+            if j + 1 < n:
+                k_spine[j + 1, j + 1] += k
+                k_spine[j, j + 1] -= k
+                k_spine[j + 1, j] -= k
+        self.M = np.diag(m)
+        self.K = k_spine.copy()
+        self.C = s.alpha * self.M + s.beta * k_spine
+        if s.cushion:
+            kc, cc = s.cushion
+            self.K[n - 1, n - 1] += kc
+            self.C[n - 1, n - 1] += cc
+        minv = np.diag(1.0 / m)
+        self.A = np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ self.K, -minv @ self.C]])
+        self.B = np.concatenate([np.zeros(n), -np.ones(n)])
+        self._cache: dict[float, np.ndarray] = {}
+
+    def static_state(self) -> np.ndarray:
+        """Equilibrium under gravity: K x = -M 1 g."""
+        x = np.linalg.solve(self.K, -self.M @ np.ones(self.n) * self.s.gravity)
+        return np.concatenate([x, np.zeros(self.n)])
+
+    def transition(self, h: float) -> np.ndarray:
+        """exp(h [[A, B, 0], [0, 0, 1], [0, 0, 0]]): the exact step for a linear input."""
+        if h not in self._cache:
+            size = 2 * self.n
+            aug = np.zeros((size + 2, size + 2))
+            aug[:size, :size] = self.A
+            aug[:size, size] = self.B
+            aug[size, size + 1] = 1.0
+            self._cache[h] = expm(h * aug)
+        return self._cache[h]
+
+    def step(self, z: np.ndarray, h: float, a0: float, a1: float) -> np.ndarray:
+        g = self.s.gravity
+        phi = self.transition(h)
+        size = 2 * self.n
+        augmented = np.concatenate([z, [a0 + g, (a1 - a0) / h]])
+        return (phi @ augmented)[:size]
+
+    def outputs(self, z: np.ndarray, a: float, dri: np.ndarray, dri_max: float) -> dict:
+        n, s, g = self.n, self.s, self.s.gravity
+        x, v = z[:n], z[n:]
+        xdd = np.linalg.solve(self.M, -self.K @ x - self.C @ v) - (a + g)
+        pos = np.concatenate([x, np.zeros(26 - n)])
+        vel = np.concatenate([v, np.zeros(26 - n)])
+        acc = np.concatenate([xdd, np.zeros(26 - n)])
+        out = {}
+        for j, d in enumerate(DISCS):
+            delta = pos[j + 1] - pos[j]
+            rate = vel[j + 1] - vel[j]
+            out[f"{d}.compression"] = delta
+            out[f"{d}.force"] = s.stiffnesses[j] * (delta + s.beta * rate)
+        for i, b in enumerate(BODIES):
+            out[f"{b}.force"] = s.masses[i] * (acc[i] + a)
+        # Momentum balance: all of the occupant's momentum change (and weight) passes the seat.
+        out["seat_force"] = float(sum(s.masses[i] * (acc[i] + a + g) for i in range(26)))
+        out["head_acceleration"] = acc[0] + a
+        out["DRI"] = DRI_OMEGA ** 2 * dri[0] / G
+        out["DRI_max"] = dri_max
+        if s.cushion:
+            out["cushion.compression"] = -x[n - 1]
+        return out
+
+
+def _dri_transition(h: float, cache: dict = {}) -> np.ndarray:  # noqa: B006 (a memo)
+    if h not in cache:
+        w, z = DRI_OMEGA, DRI_ZETA
+        aug = np.array([[0.0, 1.0, 0.0, 0.0],
+                        [-w * w, -2 * z * w, 1.0, 0.0],
+                        [0.0, 0.0, 0.0, 1.0],
+                        [0.0, 0.0, 0.0, 0.0]])
+        cache[h] = expm(h * aug)
+    return cache[h]
+
+
+def simulate_steps(model: SpineModel, steps, output_input=None) -> tuple[np.ndarray, dict]:
+    """Runs `steps`, a list of (h, a_start, a_end), from rest (static equilibrium).
+
+    Returns the times and, for each output, its value after each step (and at t = 0). The value
+    of the input used for the feedthrough outputs at each sample is `output_input[k]` when
+    given, else the end value of the step.
+    """
+    z = model.static_state()
+    dri = np.zeros(2)
+    dri_max = 0.0
+    t = 0.0
+    times = [0.0]
+    first_a = steps[0][1] if steps else 0.0
+    a0_out = output_input[0] if output_input is not None else first_a
+    rows = [model.outputs(z, a0_out, dri, dri_max)]
+    for k, (h, a0, a1) in enumerate(steps):
+        z = model.step(z, h, a0, a1)
+        dri = (_dri_transition(h) @ np.array([dri[0], dri[1], a0, (a1 - a0) / h]))[:2]
+        dri_max = max(dri_max, DRI_OMEGA ** 2 * dri[0] / G)
+        t += h
+        times.append(t)
+        a_out = output_input[k + 1] if output_input is not None else a1
+        rows.append(model.outputs(z, a_out, dri, dri_max))
+    names = rows[0].keys()
+    return np.array(times), {name: np.array([r[name] for r in rows]) for name in names}
+
+
+def ramp_steps(interval: float, stop: float = 0.5, height: float = 2.0,
+               critical_time: float = 0.25, hold: bool = False):
+    """Steps of `interval` over the paper's ramp, split at t_c, exactly linear (FOH) or held at
+    the value at the start of each step (ZOH, FMPy without input derivatives). Returns (steps,
+    input values at each sample as the FMU sees them after the step)."""
+    k0, tc = paper_ramp(height, critical_time)
+    n = round(stop / interval)
+    grid = sorted(set([i * interval for i in range(n + 1)] + [tc]),)
+    # Merge points that coincide to rounding (tc on the grid).
+    merged = [grid[0]]
+    for t in grid[1:]:
+        if not math.isclose(t, merged[-1], rel_tol=0, abs_tol=1e-12):
+            merged.append(t)
+    steps = []
+    seen = [0.0]
+    for t0, t1 in zip(merged, merged[1:]):
+        right = k0 * t0 if t0 < tc - 1e-12 else 0.0  # a(t0+)
+        left = k0 * t1 if t1 <= tc + 1e-12 else 0.0  # a(t1-)
+        if hold:
+            steps.append((t1 - t0, right, right))
+            seen.append(right)
+        else:
+            steps.append((t1 - t0, right, left))
+            seen.append(left)
+    return steps, seen
