@@ -1,0 +1,93 @@
+"""Shared fixtures: the packaged FMU, its extraction, the core's own CSV, the ramp input."""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+import spine_reference as ref  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def fmu_path() -> Path:
+    """SPINE_FMU if set, else <cargo target dir>/fmu/SpineEjection.fmu."""
+    if os.environ.get("SPINE_FMU"):
+        return Path(os.environ["SPINE_FMU"]).resolve()
+    target = Path(os.environ.get("CARGO_TARGET_DIR", "target"))
+    if not target.is_absolute():
+        target = REPO / target
+    return target / "fmu" / "SpineEjection.fmu"
+
+
+@pytest.fixture(scope="session")
+def fmu() -> Path:
+    path = fmu_path()
+    if not path.is_file():
+        pytest.fail(f"{path} does not exist: run `cargo run --release -p packaging` first "
+                    "(or set SPINE_FMU to the FMU to test)", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu, tmp_path_factory) -> str:
+    """The FMU extracted once for the session (FMPy simulates from a folder as from a file)."""
+    from fmpy import extract
+    return extract(str(fmu), unzipdir=str(tmp_path_factory.mktemp("SpineEjection")))
+
+
+@pytest.fixture(scope="session")
+def model_description(unzipdir):
+    from fmpy import read_model_description
+    return read_model_description(unzipdir)
+
+
+def ramp_signal(height: float = 2.0, critical_time: float = 0.25, stop: float = 0.5):
+    """The paper's ramp as an FMPy input: linear to t_c, two rows at t_c for the jump to 0.
+
+    The first row, before the start, only gives FMPy's linear interpolation the ramp's slope
+    at t = 0 (FMPy holds the first row with zero slope at the first sample)."""
+    k0, tc = ref.paper_ramp(height, critical_time)
+    rows = [(-1.0, -k0), (0.0, 0.0), (tc, k0 * tc), (tc, 0.0), (stop, 0.0)]
+    return np.array(rows, dtype=[("time", np.float64), ("seat_acceleration", np.float64)])
+
+
+@pytest.fixture(scope="session")
+def core_csv(tmp_path_factory) -> dict:
+    """The core's own result for the paper's default scenario, from the command-line tool:
+    `cargo run --release -- eject --csv FILE`; column name -> array."""
+    path = tmp_path_factory.mktemp("core") / "eject.csv"
+    command = [os.environ.get("CARGO", "cargo"), "run", "--release", "--quiet", "--", "eject",
+               "--csv", str(path)]
+    run = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=1800,
+                         stdin=subprocess.DEVNULL)
+    if run.returncode != 0:
+        pytest.fail(f"{' '.join(command)} failed ({run.returncode}):\n{run.stderr[-3000:]}",
+                    pytrace=False)
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def assert_outputs_close(result, expected: dict, names, rtol=1e-8, label=""):
+    """Each output within rtol of its own peak magnitude (plus a floor for all-zero ones)."""
+    worst = []
+    for name in names:
+        got, want = np.asarray(result[name], dtype=float), np.asarray(expected[name], dtype=float)
+        assert got.shape == want.shape, f"{label}{name}: {got.shape} vs {want.shape}"
+        scale = max(np.max(np.abs(want)), 1e-12)
+        error = np.max(np.abs(got - want)) / scale
+        worst.append((error, name))
+    worst.sort(reverse=True)
+    bad = [f"{n}: {e:.3g}" for e, n in worst if not e <= rtol]
+    assert not bad, f"{label}relative errors above {rtol}: {bad[:10]}"
+    return worst[0]

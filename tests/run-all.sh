@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The project's whole test command: bash tests/run-all.sh
+#
+# Installs what the tests need when it is missing (on a Debian machine as root: libclang-dev for
+# bindgen, used by the `fmi` importer dev-dependency; the Python packages of
+# tests/python/requirements.txt), then runs, stopping at the first failure:
+#   cargo fmt --check, cargo clippy -D warnings, the packaging of the FMU, cargo test,
+#   and the FMPy tests of the packaged FMU (pytest).
+# It never reads standard input.
+set -euo pipefail
+exec </dev/null
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+
+# --- what the tests need -------------------------------------------------------------------
+if ! dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q 'install ok installed'; then
+    step "installing libclang-dev (bindgen, for the fmi importer used by the Rust tests)"
+    if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -q
+        apt-get install -y -q libclang-dev
+    else
+        echo "warning: libclang-dev is missing and this is not root on Debian; install it" \
+             "(or set LIBCLANG_PATH) if the build of the fmi dev-dependency fails" >&2
+    fi
+fi
+
+step "installing the Python test requirements (tests/python/requirements.txt)"
+python3 -m pip install -q --disable-pip-version-check --root-user-action=ignore \
+    -r tests/python/requirements.txt
+
+# --- the tests -------------------------------------------------------------------------------
+step "cargo fmt --all -- --check"
+cargo fmt --all -- --check
+
+step "cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "cargo run --release -p packaging"
+packaging_log="$(mktemp)"
+trap 'rm -f "$packaging_log"' EXIT
+cargo run --release -p packaging | tee "$packaging_log"
+SPINE_FMU="$(sed -n 's/^wrote //p' "$packaging_log" | tail -n 1)"
+if [ ! -f "$SPINE_FMU" ]; then
+    echo "error: packaging did not report the FMU it wrote" >&2
+    exit 1
+fi
+export SPINE_FMU
+
+step "cargo test --release --workspace"
+cargo test --release --workspace
+
+step "python3 -m pytest -q tests/python (FMU: $SPINE_FMU)"
+python3 -m pytest -q tests/python
