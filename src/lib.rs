@@ -6,6 +6,7 @@
 
 pub mod dri;
 pub mod ejection;
+pub mod fmi2;
 pub mod lti;
 pub mod model;
 pub mod newmark;

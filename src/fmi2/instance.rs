@@ -1,0 +1,853 @@
+//! One FMU instance in safe Rust: its parameters, the FMI 2.0 Co-Simulation state machine, the
+//! core simulation it drives, and logging through the importer's callback. The C functions in
+//! `exports.rs` only check pointers and call into this.
+
+use std::collections::HashSet;
+use std::ffi::{CStr, CString};
+use std::path::PathBuf;
+
+use crate::model::{Cushion, ModelOptions, SpineModel};
+use crate::newmark::NewmarkParameters;
+use crate::outputs::Outputs;
+use crate::simulation::{Simulation, Solver};
+use crate::subject::Subject;
+
+use super::interface::{
+    Binding, Bound, Causality, GUID, Kind, LOG_CATEGORIES, Start, VARIABLES, Variable,
+    enumeration_value, lookup,
+};
+use super::snapshot::Snapshot;
+use super::types::*;
+
+/// Marks a live instance, so that a stale or foreign pointer is refused rather than used.
+pub(crate) const INSTANCE_MAGIC: u64 = 0x5350_494e_4546_4d55;
+
+/// The FMI 2.0 Co-Simulation states (fmi2DoStep is synchronous, so there is no step in progress).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+pub(crate) const ALL_PHASES: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::InitializationMode,
+    Phase::StepComplete,
+    Phase::StepFailed,
+    Phase::Terminated,
+    Phase::Error,
+];
+pub(crate) const GET_PHASES: &[Phase] = &[
+    Phase::InitializationMode,
+    Phase::StepComplete,
+    Phase::StepFailed,
+    Phase::Terminated,
+    Phase::Error,
+];
+pub(crate) const SET_PHASES: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::InitializationMode,
+    Phase::StepComplete,
+];
+pub(crate) const STATUS_PHASES: &[Phase] =
+    &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated];
+
+/// The values of every parameter of the interface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameters {
+    pub subject: Subject,
+    /// Enumeration `Solver` value.
+    pub solver: i32,
+    pub newmark_step: f64,
+    pub newmark_gamma: f64,
+    pub newmark_beta: f64,
+    pub cushion: bool,
+    pub cushion_stiffness: f64,
+    pub cushion_damping: f64,
+    pub gravity: f64,
+}
+
+impl Parameters {
+    /// The start values of modelDescription.xml.
+    pub fn from_start_values() -> Parameters {
+        let mut p = Parameters {
+            subject: Subject::paper(),
+            solver: 0,
+            newmark_step: f64::NAN,
+            newmark_gamma: f64::NAN,
+            newmark_beta: f64::NAN,
+            cushion: false,
+            cushion_stiffness: f64::NAN,
+            cushion_damping: f64::NAN,
+            gravity: f64::NAN,
+        };
+        // Start from values that cannot pass validation, so a parameter without a start value
+        // in the XML would be caught rather than silently take the core's.
+        p.subject.masses = [f64::NAN; crate::subject::BODY_COUNT];
+        p.subject.stiffnesses = [f64::NAN; crate::subject::DISC_COUNT];
+        p.subject.alpha = f64::NAN;
+        p.subject.beta = f64::NAN;
+        for v in VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+        {
+            let binding = Binding::of(v.name).expect("every XML variable binds");
+            match v.start {
+                Some(Start::Real(x)) => p.set_real(binding, x),
+                Some(Start::Integer(i)) => p.set_integer(binding, i),
+                Some(Start::Boolean(b)) => p.set_boolean(binding, b),
+                None => {}
+            }
+        }
+        p
+    }
+
+    pub(crate) fn set_real(&mut self, binding: Binding, x: f64) {
+        match binding {
+            Binding::Mass(i) => self.subject.masses[i] = x,
+            Binding::Stiffness(j) => self.subject.stiffnesses[j] = x,
+            Binding::Alpha => self.subject.alpha = x,
+            Binding::Beta => self.subject.beta = x,
+            Binding::NewmarkStep => self.newmark_step = x,
+            Binding::NewmarkGamma => self.newmark_gamma = x,
+            Binding::NewmarkBeta => self.newmark_beta = x,
+            Binding::CushionStiffness => self.cushion_stiffness = x,
+            Binding::CushionDamping => self.cushion_damping = x,
+            Binding::Gravity => self.gravity = x,
+            _ => {}
+        }
+    }
+
+    pub(crate) fn real(&self, binding: Binding) -> Option<f64> {
+        Some(match binding {
+            Binding::Mass(i) => self.subject.masses[i],
+            Binding::Stiffness(j) => self.subject.stiffnesses[j],
+            Binding::Alpha => self.subject.alpha,
+            Binding::Beta => self.subject.beta,
+            Binding::NewmarkStep => self.newmark_step,
+            Binding::NewmarkGamma => self.newmark_gamma,
+            Binding::NewmarkBeta => self.newmark_beta,
+            Binding::CushionStiffness => self.cushion_stiffness,
+            Binding::CushionDamping => self.cushion_damping,
+            Binding::Gravity => self.gravity,
+            _ => return None,
+        })
+    }
+
+    pub(crate) fn set_integer(&mut self, binding: Binding, i: i32) {
+        if binding == Binding::Solver {
+            self.solver = i;
+        }
+    }
+
+    pub(crate) fn set_boolean(&mut self, binding: Binding, b: bool) {
+        if binding == Binding::Cushion {
+            self.cushion = b;
+        }
+    }
+
+    /// Checks every parameter; the message names the FMI variable.
+    pub fn validate(&self) -> Result<(), String> {
+        for v in VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+        {
+            let binding = Binding::of(v.name).expect("every XML variable binds");
+            let x = match self.real(binding) {
+                Some(x) => x,
+                None => continue,
+            };
+            let positive = || {
+                (x.is_finite() && x > 0.0)
+                    .then_some(())
+                    .ok_or(format!("{} must be finite and positive, got {x}", v.name))
+            };
+            let non_negative = || {
+                (x.is_finite() && x >= 0.0)
+                    .then_some(())
+                    .ok_or(format!("{} must be finite and non-negative, got {x}", v.name))
+            };
+            match binding {
+                Binding::Mass(_) | Binding::Stiffness(_) | Binding::NewmarkStep => positive()?,
+                Binding::Alpha | Binding::Beta | Binding::Gravity => non_negative()?,
+                Binding::CushionStiffness if self.cushion => positive()?,
+                Binding::CushionDamping if self.cushion => non_negative()?,
+                _ => {}
+            }
+        }
+        self.solver()?;
+        Ok(())
+    }
+
+    /// The core solver the parameters select.
+    pub fn solver(&self) -> Result<Solver, String> {
+        if Some(self.solver) == enumeration_value("Solver", "exact") {
+            return Ok(Solver::Exact);
+        }
+        if Some(self.solver) == enumeration_value("Solver", "newmark") {
+            let parameters = NewmarkParameters {
+                gamma: self.newmark_gamma,
+                beta: self.newmark_beta,
+            };
+            if !(self.newmark_gamma.is_finite() && self.newmark_gamma >= 0.0) {
+                return Err(format!(
+                    "newmark.gamma must be finite and non-negative, got {}",
+                    self.newmark_gamma
+                ));
+            }
+            if !(self.newmark_beta.is_finite()
+                && self.newmark_beta > 0.0
+                && self.newmark_beta <= 0.5)
+            {
+                return Err(format!(
+                    "newmark.beta must be in (0, 0.5], got {}",
+                    self.newmark_beta
+                ));
+            }
+            parameters.validate().map_err(|e| e.to_string())?;
+            return Ok(Solver::Newmark {
+                parameters,
+                max_step: self.newmark_step,
+            });
+        }
+        Err(format!(
+            "solver must be 1 (exact) or 2 (newmark), got {}",
+            self.solver
+        ))
+    }
+
+    /// The core model the parameters describe.
+    pub fn model(&self) -> Result<SpineModel, String> {
+        let options = ModelOptions {
+            cushion: self.cushion.then_some(Cushion {
+                stiffness: self.cushion_stiffness,
+                damping: self.cushion_damping,
+            }),
+            gravity: self.gravity,
+        };
+        SpineModel::new(self.subject.clone(), options).map_err(|e| e.to_string())
+    }
+
+    /// A simulation at rest at t = 0, after validating every parameter.
+    pub fn simulation(&self) -> Result<Simulation, String> {
+        self.validate()?;
+        Simulation::new(self.model()?, self.solver()?).map_err(|e| e.to_string())
+    }
+}
+
+/// Logging through the importer's callback, per category.
+pub(crate) struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+    /// Whether each of LOG_CATEGORIES is on.
+    enabled: Vec<bool>,
+}
+
+// SAFETY of Send: the component environment pointer is the importer's; FMI 2.0 lets the
+// importer call an instance from any thread (one at a time), and the logger is called on the
+// calling thread only.
+unsafe impl Send for Logger {}
+
+pub(crate) const CATEGORY_EVENTS: &str = "logEvents";
+pub(crate) const CATEGORY_WARNING: &str = "logStatusWarning";
+pub(crate) const CATEGORY_ERROR: &str = "logStatusError";
+pub(crate) const CATEGORY_ALL: &str = "logAll";
+
+impl Logger {
+    pub(crate) fn new(callbacks: fmi2CallbackFunctions, name: &str, logging_on: bool) -> Logger {
+        Logger {
+            callbacks,
+            name: c_string(name),
+            enabled: vec![logging_on; LOG_CATEGORIES.len()],
+        }
+    }
+
+    fn category_enabled(&self, category: &str) -> bool {
+        let on = |c: &str| {
+            LOG_CATEGORIES
+                .iter()
+                .position(|x| *x == c)
+                .is_some_and(|i| self.enabled[i])
+        };
+        on(category) || on(CATEGORY_ALL)
+    }
+
+    /// Sends a message; errors always go out, anything else only when its category is on.
+    pub(crate) fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        let always = status == fmi2Error || status == fmi2Fatal;
+        if !always && !self.category_enabled(category) {
+            return;
+        }
+        emit(&self.callbacks, &self.name, status, category, message);
+    }
+
+    /// fmi2SetDebugLogging: all categories when `categories` is empty, else the named ones.
+    pub(crate) fn set(&mut self, on: bool, categories: &[&CStr]) -> Result<(), String> {
+        if categories.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+            return Ok(());
+        }
+        let mut indices = Vec::new();
+        for c in categories {
+            let name = c.to_string_lossy();
+            let i = LOG_CATEGORIES
+                .iter()
+                .position(|x| *x == name)
+                .ok_or(format!(
+                    "unknown log category \"{name}\" (declared: {})",
+                    LOG_CATEGORIES.join(", ")
+                ))?;
+            indices.push(i);
+        }
+        for i in indices {
+            self.enabled[i] = on;
+        }
+        Ok(())
+    }
+}
+
+/// A C string of `s` with any NUL byte replaced, so a message is never cut short or lost.
+pub(crate) fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{FFFD}")).expect("NULs replaced")
+}
+
+/// Calls the importer's logger with a "%s" format and `message` as its argument.
+pub(crate) fn emit(
+    callbacks: &fmi2CallbackFunctions,
+    instance_name: &CStr,
+    status: fmi2Status,
+    category: &str,
+    message: &str,
+) {
+    let Some(logger) = callbacks.logger else {
+        return;
+    };
+    let category = c_string(category);
+    let message = c_string(message);
+    // SAFETY: the importer promised a logger with the fmi2CallbackLogger signature; every
+    // pointer passed is a valid NUL-terminated string living across the call, and the format
+    // "%s" consumes exactly the one string argument given.
+    unsafe {
+        logger(
+            callbacks.componentEnvironment,
+            instance_name.as_ptr(),
+            status,
+            category.as_ptr(),
+            c"%s".as_ptr(),
+            message.as_ptr(),
+        );
+    }
+}
+
+/// The local path of an FMI resource URI (`file:///p`, `file:/p`, `file://localhost/p`,
+/// percent-encoded), or `None` when it is not a `file:` URI or is malformed.
+pub fn resource_path_from_uri(uri: &str) -> Option<PathBuf> {
+    let rest = uri
+        .strip_prefix("file:")
+        .or_else(|| uri.strip_prefix("FILE:"))?;
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        // An authority: empty or localhost only.
+        let slash = after.find('/')?;
+        let host = &after[..slash];
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return None;
+        }
+        &after[slash..]
+    } else if rest.starts_with('/') {
+        rest
+    } else {
+        return None;
+    };
+    let bytes = path.as_bytes();
+    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            decoded.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            decoded.push(bytes[i]);
+            i += 1;
+        }
+    }
+    Some(PathBuf::from(String::from_utf8(decoded).ok()?))
+}
+
+/// Outcome of a successful call: fmi2OK, or a value with a status other than OK.
+pub(crate) type CallResult = Result<fmi2Status, String>;
+
+pub(crate) struct Instance {
+    pub(crate) magic: u64,
+    pub(crate) logger: Logger,
+    logging_on_at_instantiation: bool,
+    pub(crate) resource_path: Option<PathBuf>,
+    pub(crate) phase: Phase,
+    parameters: Parameters,
+    input: f64,
+    input_derivative: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    /// The simulation and the parameters it was built from.
+    simulation: Option<(Parameters, Simulation)>,
+    /// FMU states handed out by fmi2GetFMUstate / fmi2DeSerializeFMUstate and not yet freed.
+    pub(crate) states: HashSet<usize>,
+}
+
+fn input_start() -> f64 {
+    VARIABLES
+        .iter()
+        .find(|v| v.causality == Causality::Input)
+        .and_then(|v| match v.start {
+            Some(Start::Real(x)) => Some(x),
+            _ => None,
+        })
+        .unwrap_or(0.0)
+}
+
+impl Instance {
+    /// fmi2Instantiate after the pointers were read; the error says why instantiation failed.
+    pub(crate) fn new(
+        name: &str,
+        fmu_type: fmi2Type,
+        guid: &str,
+        resource_location: Option<&str>,
+        callbacks: fmi2CallbackFunctions,
+        logging_on: bool,
+    ) -> Result<Instance, String> {
+        if name.is_empty() {
+            return Err("instanceName is empty".into());
+        }
+        if fmu_type == fmi2ModelExchange {
+            return Err(
+                "fmuType is fmi2ModelExchange, but this FMU implements Co-Simulation only".into(),
+            );
+        }
+        if fmu_type != fmi2CoSimulation {
+            return Err(format!("fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"));
+        }
+        if guid != GUID {
+            return Err(format!(
+                "GUID {guid} does not match this FMU's {GUID}: the modelDescription.xml is from \
+                 another build"
+            ));
+        }
+        if callbacks.allocateMemory.is_none() || callbacks.freeMemory.is_none() {
+            return Err(
+                "the callback functions allocateMemory and freeMemory must not be NULL".into(),
+            );
+        }
+        let logger = Logger::new(callbacks, name, logging_on);
+        let resource_path = match resource_location {
+            None | Some("") => None,
+            Some(uri) => match resource_path_from_uri(uri) {
+                Some(p) => Some(p),
+                None => {
+                    // The FMU reads no resources, so an unusable location is only worth a note.
+                    logger.log(
+                        fmi2Warning,
+                        CATEGORY_WARNING,
+                        &format!("fmuResourceLocation \"{uri}\" is not a file URI; ignored"),
+                    );
+                    None
+                }
+            },
+        };
+        let mut instance = Instance {
+            magic: INSTANCE_MAGIC,
+            logger,
+            logging_on_at_instantiation: logging_on,
+            resource_path,
+            phase: Phase::Instantiated,
+            parameters: Parameters::from_start_values(),
+            input: input_start(),
+            input_derivative: None,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            simulation: None,
+            states: HashSet::new(),
+        };
+        instance.reset_values();
+        let resources = match &instance.resource_path {
+            Some(p) => format!("resources at {}", p.display()),
+            None => "no resource location".to_owned(),
+        };
+        instance.event(&format!("instantiated ({resources})"));
+        Ok(instance)
+    }
+
+    fn reset_values(&mut self) {
+        self.phase = Phase::Instantiated;
+        self.parameters = Parameters::from_start_values();
+        self.input = input_start();
+        self.input_derivative = None;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.last_successful_time = 0.0;
+        // The simulation is kept: it is rebuilt only if the parameters change.
+        if let Some((_, sim)) = &mut self.simulation {
+            sim.reset();
+        }
+    }
+
+    pub(crate) fn event(&self, message: &str) {
+        self.logger.log(fmi2OK, CATEGORY_EVENTS, message);
+    }
+
+    pub(crate) fn error(&self, message: &str) {
+        self.logger.log(fmi2Error, CATEGORY_ERROR, message);
+    }
+
+    pub(crate) fn require(&self, function: &str, allowed: &[Phase]) -> Result<(), String> {
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function} is not allowed in state {:?} (allowed in {:?})",
+                self.phase, allowed
+            ))
+        }
+    }
+
+    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[&CStr]) -> CallResult {
+        self.logger.set(on, categories)?;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        self.require("fmi2SetupExperiment", &[Phase::Instantiated])?;
+        if !start_time.is_finite() {
+            return Err(format!("startTime must be finite, got {start_time}"));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(format!(
+                "stopTime must be finite and not before startTime {start_time}, got {stop}"
+            ));
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.last_successful_time = start_time;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn enter_initialization_mode(&mut self) -> CallResult {
+        self.require("fmi2EnterInitializationMode", &[Phase::Instantiated])?;
+        self.phase = Phase::InitializationMode;
+        self.event("entered initialization mode");
+        Ok(fmi2OK)
+    }
+
+    /// The simulation for the current parameters, built (and validated) if they changed.
+    fn ensure_simulation(&mut self) -> Result<&mut Simulation, String> {
+        let stale = self
+            .simulation
+            .as_ref()
+            .is_none_or(|(p, _)| *p != self.parameters);
+        if stale {
+            let sim = self.parameters.simulation()?;
+            self.simulation = Some((self.parameters.clone(), sim));
+        }
+        Ok(&mut self.simulation.as_mut().expect("just built").1)
+    }
+
+    pub(crate) fn exit_initialization_mode(&mut self) -> CallResult {
+        self.require("fmi2ExitInitializationMode", &[Phase::InitializationMode])?;
+        let sim = self.ensure_simulation()?;
+        sim.reset();
+        self.phase = Phase::StepComplete;
+        self.event("initialized");
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn terminate(&mut self) -> CallResult {
+        self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed])?;
+        self.phase = Phase::Terminated;
+        self.event("terminated");
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn reset(&mut self) -> CallResult {
+        self.reset_values();
+        let on = self.logging_on_at_instantiation;
+        self.logger.enabled.iter_mut().for_each(|e| *e = on);
+        self.event("reset to the instantiated state");
+        Ok(fmi2OK)
+    }
+
+    fn bound(&self, vr: u32, kind: &[Kind], function: &str) -> Result<Bound, String> {
+        let bound = lookup(vr).ok_or(format!("{function}: unknown value reference {vr}"))?;
+        if !kind.contains(&bound.variable.kind) {
+            return Err(format!(
+                "{function}: value reference {vr} is {} of type {:?}",
+                bound.variable.name, bound.variable.kind
+            ));
+        }
+        Ok(bound)
+    }
+
+    /// The outputs now, with the input as currently set.
+    /// In initialization mode the parameters may still change, so the simulation is rebuilt
+    /// (at rest) whenever they did; after it they are fixed and the simulation is the one run.
+    fn outputs(&mut self) -> Result<Outputs, String> {
+        let input = self.input;
+        Ok(self.ensure_simulation()?.outputs(input))
+    }
+
+    pub(crate) fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        self.require("fmi2GetReal", GET_PHASES)?;
+        let bound: Vec<Bound> = vrs
+            .iter()
+            .map(|&vr| self.bound(vr, &[Kind::Real], "fmi2GetReal"))
+            .collect::<Result<_, _>>()?;
+        let outputs = if bound.iter().any(|b| matches!(b.binding, Binding::Output(_))) {
+            Some(self.outputs()?)
+        } else {
+            None
+        };
+        for (b, value) in bound.iter().zip(values.iter_mut()) {
+            *value = match b.binding {
+                Binding::SeatAcceleration => self.input,
+                Binding::Output(q) => outputs.as_ref().expect("computed above").get(q),
+                other => self.parameters.real(other).expect("a Real parameter"),
+            };
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        self.require("fmi2GetInteger", GET_PHASES)?;
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let b = self.bound(vr, &[Kind::Integer, Kind::Enumeration], "fmi2GetInteger")?;
+            *value = match b.binding {
+                Binding::Solver => self.parameters.solver,
+                _ => unreachable!("only the solver is an Integer or Enumeration"),
+            };
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_boolean(&mut self, vrs: &[u32], values: &mut [fmi2Boolean]) -> CallResult {
+        self.require("fmi2GetBoolean", GET_PHASES)?;
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let b = self.bound(vr, &[Kind::Boolean], "fmi2GetBoolean")?;
+            *value = match b.binding {
+                Binding::Cushion => self.parameters.cushion as fmi2Boolean,
+                _ => unreachable!("only cushion is a Boolean"),
+            };
+        }
+        Ok(fmi2OK)
+    }
+
+    /// Checks that the variable may be set now.
+    fn settable(&self, variable: &Variable, function: &str) -> Result<(), String> {
+        match variable.causality {
+            Causality::Input => Ok(()),
+            Causality::Parameter
+                if matches!(
+                    self.phase,
+                    Phase::Instantiated | Phase::InitializationMode
+                ) =>
+            {
+                Ok(())
+            }
+            Causality::Parameter => Err(format!(
+                "{function}: {} is a fixed parameter and cannot be set after initialization",
+                variable.name
+            )),
+            _ => Err(format!(
+                "{function}: {} is an output and cannot be set",
+                variable.name
+            )),
+        }
+    }
+
+    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.require("fmi2SetReal", SET_PHASES)?;
+        let bound: Vec<Bound> = vrs
+            .iter()
+            .map(|&vr| self.bound(vr, &[Kind::Real], "fmi2SetReal"))
+            .collect::<Result<_, _>>()?;
+        for b in &bound {
+            self.settable(b.variable, "fmi2SetReal")?;
+        }
+        for (b, &x) in bound.iter().zip(values) {
+            match b.binding {
+                Binding::SeatAcceleration => {
+                    self.input = x;
+                    self.input_derivative = None;
+                }
+                other => self.parameters.set_real(other, x),
+            }
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.require("fmi2SetInteger", SET_PHASES)?;
+        for &vr in vrs {
+            let b = self.bound(vr, &[Kind::Integer, Kind::Enumeration], "fmi2SetInteger")?;
+            self.settable(b.variable, "fmi2SetInteger")?;
+        }
+        for (&vr, &i) in vrs.iter().zip(values) {
+            let b = lookup(vr).expect("checked above");
+            self.parameters.set_integer(b.binding, i);
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> CallResult {
+        self.require("fmi2SetBoolean", SET_PHASES)?;
+        for &vr in vrs {
+            let b = self.bound(vr, &[Kind::Boolean], "fmi2SetBoolean")?;
+            self.settable(b.variable, "fmi2SetBoolean")?;
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let b = lookup(vr).expect("checked above");
+            self.parameters.set_boolean(b.binding, v != fmi2False);
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        self.require("fmi2SetRealInputDerivatives", SET_PHASES)?;
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let b = self.bound(vr, &[Kind::Real], "fmi2SetRealInputDerivatives")?;
+            if b.binding != Binding::SeatAcceleration {
+                return Err(format!(
+                    "fmi2SetRealInputDerivatives: {} is not an input",
+                    b.variable.name
+                ));
+            }
+            if order != 1 {
+                return Err(format!(
+                    "fmi2SetRealInputDerivatives: derivative order {order} of {} is not \
+                     supported (only order 1: the input is interpolated linearly)",
+                    b.variable.name
+                ));
+            }
+        }
+        for &value in values {
+            self.input_derivative = Some(value);
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn do_step(&mut self, current: f64, h: f64) -> CallResult {
+        self.require("fmi2DoStep", &[Phase::StepComplete])?;
+        let sim = &self.simulation.as_ref().expect("built at initialization").1;
+        let expected = self.start_time + sim.time();
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "fmi2DoStep: communicationStepSize must be finite and positive, got {h}"
+            ));
+        }
+        let tolerance = 1e-9 * expected.abs().max(h);
+        if !(current.is_finite() && (current - expected).abs() <= tolerance) {
+            return Err(format!(
+                "fmi2DoStep: currentCommunicationPoint {current} is not the FMU's time {expected}"
+            ));
+        }
+        if let Some(stop) = self.stop_time
+            && expected + h > stop + 1e-9 * stop.abs().max(h)
+        {
+            return Err(format!(
+                "fmi2DoStep: a step of {h} from {expected} passes stopTime {stop}"
+            ));
+        }
+        let a_start = self.input;
+        let a_end = match self.input_derivative {
+            Some(d) => a_start + h * d,
+            None => a_start,
+        };
+        if !a_start.is_finite() {
+            return Err(format!(
+                "fmi2DoStep: seat_acceleration is not finite ({a_start}) at t = {current}"
+            ));
+        }
+        if !a_end.is_finite() {
+            return Err(format!(
+                "fmi2DoStep: the derivative of seat_acceleration makes it non-finite ({a_end}) \
+                 at t = {}",
+                current + h
+            ));
+        }
+        let sim = &mut self.simulation.as_mut().expect("built at initialization").1;
+        sim.advance(h, a_start, a_end)
+            .map_err(|e| format!("fmi2DoStep: {e}"))?;
+        self.input = a_end;
+        self.input_derivative = None;
+        self.last_successful_time = self.start_time + sim.time();
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    pub(crate) fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            phase: self.phase,
+            parameters: self.parameters.clone(),
+            input: self.input,
+            input_derivative: self.input_derivative,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            simulation: match self.phase {
+                Phase::Instantiated | Phase::InitializationMode => None,
+                _ => self.simulation.as_ref().map(|(_, s)| s.state().clone()),
+            },
+        }
+    }
+
+    /// Restores a snapshot; on failure the instance is unchanged.
+    pub(crate) fn restore(&mut self, snapshot: &Snapshot) -> CallResult {
+        if let Some(state) = &snapshot.simulation {
+            let reuse = self
+                .simulation
+                .as_ref()
+                .is_some_and(|(p, _)| *p == snapshot.parameters);
+            if reuse {
+                let sim = &mut self.simulation.as_mut().expect("checked").1;
+                sim.set_state(state.clone()).map_err(|e| e.to_string())?;
+            } else {
+                let mut sim = snapshot.parameters.simulation()?;
+                sim.set_state(state.clone()).map_err(|e| e.to_string())?;
+                self.simulation = Some((snapshot.parameters.clone(), sim));
+            }
+        } else if !matches!(
+            snapshot.phase,
+            Phase::Instantiated | Phase::InitializationMode
+        ) {
+            return Err("the FMU state has no simulation state for its phase".into());
+        } else if let Some((_, sim)) = &mut self.simulation {
+            // Before initialization the simulation is at rest.
+            sim.reset();
+        }
+        self.phase = snapshot.phase;
+        self.parameters = snapshot.parameters.clone();
+        self.input = snapshot.input;
+        self.input_derivative = snapshot.input_derivative;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.last_successful_time = snapshot.last_successful_time;
+        Ok(fmi2OK)
+    }
+}
