@@ -1,0 +1,333 @@
+//! The `eject` command, run as a user runs it: its table and its CSV against the library.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use spine_ejection::model::STANDARD_GRAVITY;
+use spine_ejection::pulse::AccelerationUnit;
+use spine_ejection::subject::{BODY_NAMES, DISC_NAMES};
+use spine_ejection::{
+    Cushion, History, ModelOptions, Pulse, Quantity, Solver, SpineModel, Subject, simulate,
+};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_eject");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn default_history() -> History {
+    simulate(
+        SpineModel::paper(),
+        Solver::Exact,
+        &Pulse::ramp(2.0, 0.25).unwrap(),
+        0.5,
+        1e-4,
+    )
+    .unwrap()
+}
+
+fn peak(history: &History, q: Quantity) -> f64 {
+    history
+        .outputs
+        .iter()
+        .map(|o| o.get(q))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The table row that starts with `name`, split into cells.
+fn row<'a>(text: &'a str, name: &str) -> Vec<&'a str> {
+    text.lines()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>())
+        .find(|cells| cells.first() == Some(&name))
+        .unwrap_or_else(|| panic!("no row for {name}"))
+}
+
+fn number(cell: &str) -> f64 {
+    cell.parse()
+        .unwrap_or_else(|_| panic!("`{cell}` is not a number"))
+}
+
+#[test]
+fn default_eject_prints_every_level_with_the_library_peaks() {
+    let text = stdout_of(&["eject"]);
+    let history = default_history();
+    for (j, disc) in DISC_NAMES.iter().enumerate() {
+        let cells = row(&text, disc);
+        let compression_mm = peak(&history, Quantity::Compression(j)) * 1e3;
+        let force_kn = peak(&history, Quantity::DiscForce(j)) / 1e3;
+        assert!(
+            (number(cells[1]) - compression_mm).abs() <= 5e-4 + 1e-9,
+            "{disc}: printed {} mm, library {compression_mm} mm",
+            cells[1]
+        );
+        assert!(
+            (number(cells[4]) - force_kn).abs() <= 5e-4 + 1e-9,
+            "{disc}: printed {} kN, library {force_kn} kN",
+            cells[4]
+        );
+    }
+    for (i, body) in BODY_NAMES.iter().enumerate() {
+        let cells = row(&text, body);
+        let force_kn = peak(&history, Quantity::BodyForce(i)) / 1e3;
+        assert!(
+            (number(cells[2]) - force_kn).abs() <= 5e-4 + 1e-9,
+            "{body}: printed {} kN, library {force_kn} kN",
+            cells[2]
+        );
+    }
+    let dri = peak(&history, Quantity::DriMax);
+    let dri_row = row(&text, "DRI_max");
+    assert!(
+        (number(dri_row[1]) - dri).abs() <= 5e-3 + 1e-9,
+        "{dri_row:?}"
+    );
+    assert!(text.contains("DRI ≤ 18"), "the design limit is noted");
+    let seat = peak(&history, Quantity::SeatForce) / 1e3;
+    let seat_line = text
+        .lines()
+        .find(|l| l.starts_with("peak seat force"))
+        .expect("a seat force line");
+    assert!(
+        seat_line.contains(&format!("{seat:.3} kN")),
+        "{seat_line} vs {seat}"
+    );
+    // The largest compression named in the summary is the library's.
+    let largest = (0..DISC_NAMES.len())
+        .max_by(|&a, &b| {
+            peak(&history, Quantity::Compression(a))
+                .total_cmp(&peak(&history, Quantity::Compression(b)))
+        })
+        .unwrap();
+    let summary = row(&text, "largest");
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("largest disc compression") && l.contains(DISC_NAMES[largest])),
+        "{summary:?}"
+    );
+    // The scenario is the paper's: peak 19.58 g.
+    assert!(text.contains("peak 19.58 g"), "{text}");
+}
+
+/// Reads a CSV written by `eject --csv` into its header and rows of numbers.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut reader = csv::Reader::from_path(path).expect("the CSV exists");
+    let header = reader
+        .headers()
+        .unwrap()
+        .iter()
+        .map(str::to_string)
+        .collect();
+    let rows = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(number).collect())
+        .collect();
+    (header, rows)
+}
+
+fn expected_header(cushion: bool) -> Vec<String> {
+    ["time".to_string(), "seat_acceleration".to_string()]
+        .into_iter()
+        .chain(Quantity::all(cushion).into_iter().map(Quantity::name))
+        .collect()
+}
+
+/// Every cell of the CSV equals the library's history (to the last bits).
+fn assert_csv_matches(path: &Path, history: &History, cushion: bool) {
+    let (header, rows) = read_csv(path);
+    assert_eq!(header, expected_header(cushion));
+    assert_eq!(rows.len(), history.time.len());
+    let quantities = Quantity::all(cushion);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()) + 1e-300;
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row.len(), header.len());
+        assert!(close(row[0], history.time[k]), "time at row {k}");
+        assert!(
+            close(row[1], history.seat_acceleration[k]),
+            "seat_acceleration at row {k}"
+        );
+        for (c, q) in quantities.iter().enumerate() {
+            let expected = history.outputs[k].get(*q);
+            assert!(
+                close(row[c + 2], expected),
+                "{} at row {k}: CSV {} vs library {expected}",
+                q.name(),
+                row[c + 2]
+            );
+        }
+    }
+}
+
+#[test]
+fn csv_of_the_default_scenario_is_the_library_history() {
+    let path = scratch("default.csv");
+    let text = stdout_of(&["eject", "--csv", path.to_str().unwrap()]);
+    assert!(text.contains("history written to"));
+    let (header, _) = read_csv(&path);
+    let joined = header.join(",");
+    assert!(
+        joined.starts_with("time,seat_acceleration,Head_C1.compression,C1_C2.compression,"),
+        "{joined}"
+    );
+    for name in [
+        "T1.force",
+        "L5_S1.force",
+        "seat_force",
+        "head_acceleration",
+        "DRI",
+        "DRI_max",
+    ] {
+        assert!(header.iter().any(|h| h == name), "{name} missing");
+    }
+    assert_csv_matches(&path, &default_history(), false);
+}
+
+#[test]
+fn options_reach_the_model_pulse_and_solver() {
+    // Ramp from H and t_c, Newmark with its own internal step, another output step.
+    let path = scratch("newmark.csv");
+    stdout_of(&[
+        "eject",
+        "--tail-height",
+        "3",
+        "--critical-time",
+        "0.2",
+        "--stop-time",
+        "0.3",
+        "--step",
+        "0.001",
+        "--solver",
+        "newmark",
+        "--newmark-step",
+        "0.00025",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    let history = simulate(
+        SpineModel::paper(),
+        Solver::newmark(0.00025),
+        &Pulse::ramp(3.0, 0.2).unwrap(),
+        0.3,
+        0.001,
+    )
+    .unwrap();
+    assert_csv_matches(&path, &history, false);
+
+    // t_c from the tail distance and the speed.
+    let path = scratch("distance.csv");
+    stdout_of(&[
+        "eject",
+        "--tail-distance",
+        "12",
+        "--speed",
+        "300",
+        "--stop-time",
+        "0.6",
+        "--step",
+        "0.001",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    let t_c = spine_ejection::ejection::Ejection::new(12.0, 300.0)
+        .critical_time()
+        .unwrap();
+    let history = simulate(
+        SpineModel::paper(),
+        Solver::Exact,
+        &Pulse::ramp(2.0, t_c).unwrap(),
+        0.6,
+        0.001,
+    )
+    .unwrap();
+    assert_csv_matches(&path, &history, false);
+
+    // Cushion and gravity: a 26th moving body and a `cushion.compression` column.
+    let path = scratch("cushion.csv");
+    stdout_of(&[
+        "eject",
+        "--cushion-k",
+        "200000",
+        "--gravity",
+        "9.80665",
+        "--step",
+        "0.001",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    let model = SpineModel::new(
+        Subject::paper(),
+        ModelOptions {
+            cushion: Some(Cushion {
+                stiffness: 200e3,
+                damping: Cushion::VAN_TOEN_MEAN.damping,
+            }),
+            gravity: STANDARD_GRAVITY,
+        },
+    )
+    .unwrap();
+    let history = simulate(
+        model,
+        Solver::Exact,
+        &Pulse::ramp(2.0, 0.25).unwrap(),
+        0.5,
+        0.001,
+    )
+    .unwrap();
+    assert_csv_matches(&path, &history, true);
+}
+
+#[test]
+fn pulse_and_subject_files_are_used() {
+    let pulse_path = scratch("pulse_g.csv");
+    std::fs::write(
+        &pulse_path,
+        "time,acceleration\n0,0\n0.05,10\n0.1,15\n0.15,0\n",
+    )
+    .unwrap();
+    // A heavier head, from the template the CLI prints.
+    let template = stdout_of(&["subject"]);
+    let heavier = template.replace("Head = 4.5", "Head = 5.5");
+    assert_ne!(heavier, template, "the template holds `Head = 4.5`");
+    let subject_path = scratch("heavy_head.toml");
+    std::fs::write(&subject_path, &heavier).unwrap();
+
+    let path = scratch("pulse.csv");
+    let text = stdout_of(&[
+        "eject",
+        "--pulse",
+        pulse_path.to_str().unwrap(),
+        "--pulse-unit",
+        "g",
+        "--subject",
+        subject_path.to_str().unwrap(),
+        "--step",
+        "0.0005",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert!(text.contains("peak 15.00 g"), "{text}");
+    let subject = Subject::from_file(&subject_path).unwrap();
+    assert_eq!(subject.masses[0], 5.5);
+    let pulse = Pulse::from_csv(&pulse_path, AccelerationUnit::StandardGravity).unwrap();
+    let model = SpineModel::new(subject, ModelOptions::default()).unwrap();
+    // Default stop time: 0.5 s (the pulse is shorter than a quarter of it).
+    let history = simulate(model, Solver::Exact, &pulse, 0.5, 0.0005).unwrap();
+    assert_csv_matches(&path, &history, false);
+}

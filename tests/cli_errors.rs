@@ -1,0 +1,146 @@
+//! User errors end in a clear message on stderr and a non-zero exit status, never a panic.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_errors");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// Runs the binary, expects failure, returns stderr.
+fn fails(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        !out.status.success(),
+        "{args:?} succeeded; stdout: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("RUST_BACKTRACE"),
+        "{args:?} panicked: {stderr}"
+    );
+    assert!(
+        out.stdout.is_empty(),
+        "{args:?} printed a result on failure"
+    );
+    stderr
+}
+
+fn assert_mentions(stderr: &str, words: &[&str]) {
+    for w in words {
+        assert!(stderr.contains(w), "`{w}` not in: {stderr}");
+    }
+}
+
+#[test]
+fn missing_pulse_file() {
+    let path = scratch("no_such_pulse.csv");
+    let stderr = fails(&["eject", "--pulse", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "pulse file", "no_such_pulse.csv"]);
+}
+
+#[test]
+fn malformed_pulse_file() {
+    let path = scratch("bad_pulse.csv");
+    std::fs::write(&path, "time,acceleration\n0,0\n0.1,ten\n").unwrap();
+    let stderr = fails(&["eject", "--pulse", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "line 3", "ten"]);
+    std::fs::write(&path, "time,acceleration\n0,0\n0.1,1\n0.05,2\n").unwrap();
+    let stderr = fails(&["eject", "--pulse", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "increase"]);
+}
+
+#[test]
+fn malformed_subject_files() {
+    let path = scratch("broken.toml");
+    std::fs::write(&path, "alpha = [not toml").unwrap();
+    let stderr = fails(&["eject", "--subject", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "TOML"]);
+
+    // A valid file except for one negative mass: the message names the field.
+    let template = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
+        .arg("subject")
+        .output()
+        .unwrap();
+    let template = String::from_utf8(template.stdout).unwrap();
+    let path = scratch("negative_mass.toml");
+    std::fs::write(&path, template.replace("T7 = ", "T7 = -")).unwrap();
+    let stderr = fails(&["eject", "--subject", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "masses.T7"]);
+    let stderr = fails(&["modes", "--subject", path.to_str().unwrap()]);
+    assert_mentions(&stderr, &["masses.T7"]);
+
+    let stderr = fails(&[
+        "eject",
+        "--subject",
+        scratch("absent.json").to_str().unwrap(),
+    ]);
+    assert_mentions(&stderr, &["error:", "absent.json"]);
+}
+
+#[test]
+fn invalid_numbers() {
+    let stderr = fails(&["eject", "--critical-time", "-0.25"]);
+    assert_mentions(&stderr, &["error:", "critical time", "-0.25"]);
+    let stderr = fails(&["eject", "--tail-height", "0"]);
+    assert_mentions(&stderr, &["error:", "tail height"]);
+    let stderr = fails(&["eject", "--tail-distance", "10", "--speed", "-300"]);
+    assert_mentions(&stderr, &["error:", "speed"]);
+    let stderr = fails(&["eject", "--step", "0"]);
+    assert_mentions(&stderr, &["error:", "--step"]);
+    let stderr = fails(&["eject", "--stop-time", "0.5", "--step", "0.0003"]);
+    assert_mentions(&stderr, &["error:", "whole number of steps"]);
+    let stderr = fails(&["eject", "--gravity", "-1"]);
+    assert_mentions(&stderr, &["error:", "gravity"]);
+    let stderr = fails(&["eject", "--cushion-k", "-5"]);
+    assert_mentions(&stderr, &["error:", "cushion.k"]);
+    let stderr = fails(&["eject", "--critical-time", "abc"]);
+    assert_mentions(&stderr, &["error:", "abc"]);
+    let stderr = fails(&["critical-time", "--lengths", "10,-5"]);
+    assert_mentions(&stderr, &["error:", "tail distance"]);
+    let stderr = fails(&["critical-time", "--mass", "0"]);
+    assert_mentions(&stderr, &["error:", "mass"]);
+    let stderr = fails(&["critical-time", "--speed-min", "300", "--speed-max", "200"]);
+    assert_mentions(&stderr, &["error:", "--speed-max"]);
+}
+
+#[test]
+fn unknown_or_conflicting_options() {
+    let stderr = fails(&["eject", "--solver", "runge-kutta"]);
+    assert_mentions(&stderr, &["error:", "runge-kutta", "exact", "newmark"]);
+    let stderr = fails(&["eject", "--newmark-step", "0.001"]);
+    assert_mentions(&stderr, &["error:", "--solver newmark"]);
+    let stderr = fails(&["eject", "--solver", "newmark", "--newmark-beta", "0.9"]);
+    assert_mentions(&stderr, &["error:", "beta"]);
+    let stderr = fails(&["eject", "--pulse", "p.csv", "--tail-height", "2"]);
+    assert_mentions(&stderr, &["error:", "--tail-height"]);
+    let stderr = fails(&["eject", "--speed", "300"]);
+    assert_mentions(&stderr, &["error:", "--tail-distance"]);
+    let stderr = fails(&["eject", "--pulse-unit", "g"]);
+    assert_mentions(&stderr, &["error:", "--pulse"]);
+    let stderr = fails(&["eject", "--pulse", "p.csv", "--pulse-unit", "furlongs"]);
+    assert_mentions(&stderr, &["error:", "furlongs"]);
+    let stderr = fails(&["launch"]);
+    assert_mentions(&stderr, &["error:", "launch"]);
+    let stderr = fails(&["modes", "--count", "0"]);
+    assert_mentions(&stderr, &["error:", "--count"]);
+}
+
+#[test]
+fn unwritable_outputs() {
+    // A directory where the CSV file should be, a file where the plot directory should be.
+    let dir = scratch("a_directory");
+    std::fs::create_dir_all(&dir).unwrap();
+    let stderr = fails(&["eject", "--step", "0.01", "--csv", dir.to_str().unwrap()]);
+    assert_mentions(&stderr, &["error:", "a_directory"]);
+    let file = scratch("a_file");
+    std::fs::write(&file, "x").unwrap();
+    let stderr = fails(&["plots", file.to_str().unwrap(), "--step", "0.01"]);
+    assert_mentions(&stderr, &["error:", "a_file"]);
+}

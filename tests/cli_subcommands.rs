@@ -1,0 +1,310 @@
+//! `critical-time`, `modes`, `subject` and `plots`, run through the binary.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use spine_ejection::ejection::{self, Ejection};
+use spine_ejection::subject::{BODY_NAMES, DISC_NAMES};
+use spine_ejection::{SpineModel, Subject};
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    assert!(
+        out.status.success(),
+        "{args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_subcommands");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// Rows of a table whose first cell is a number: (first cell, the other cells).
+fn numeric_rows(text: &str) -> Vec<(f64, Vec<f64>)> {
+    text.lines()
+        .filter_map(|line| {
+            let cells: Vec<f64> = line
+                .split_whitespace()
+                .map(|c| c.parse::<f64>())
+                .collect::<Result<_, _>>()
+                .ok()?;
+            let (first, rest) = cells.split_first()?;
+            Some((*first, rest.to_vec()))
+        })
+        .collect()
+}
+
+#[test]
+fn critical_time_table_solves_the_drag_equation() {
+    let text = stdout_of(&["critical-time"]);
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("V (m/s)"))
+        .expect("a header row");
+    for l in ["L = 5 m", "L = 10 m", "L = 15 m", "L = 20 m"] {
+        assert!(header.contains(l), "{header}");
+    }
+    let rows = numeric_rows(&text);
+    let speeds: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    let expected: Vec<f64> = (0..=12).map(|i| 100.0 + 25.0 * i as f64).collect();
+    assert_eq!(speeds, expected);
+    let b = ejection::DRAG_COEFFICIENT * ejection::AIR_DENSITY * ejection::FRONTAL_AREA
+        / (2.0 * ejection::EJECTED_MASS);
+    let lengths = [5.0, 10.0, 15.0, 20.0];
+    for (v, times) in &rows {
+        assert_eq!(times.len(), lengths.len());
+        for (l, t) in lengths.iter().zip(times) {
+            // Printed to 1 µs: the residual of Z − ln(1 + Z) = bL is at most the slope
+            // dφ/dt = bV·Z/(1 + Z) times half a microsecond.
+            let z = b * v * t;
+            let residual = z - (1.0 + z).ln() - b * l;
+            let slope = b * v * z / (1.0 + z);
+            assert!(
+                residual.abs() <= slope * 0.5e-6 * 1.01,
+                "V = {v}, L = {l}: t_c = {t}, residual {residual}"
+            );
+        }
+        // Longer tails take longer to clear.
+        assert!(times.windows(2).all(|w| w[1] > w[0]), "{times:?}");
+    }
+}
+
+#[test]
+fn critical_time_options_are_used() {
+    let text = stdout_of(&[
+        "critical-time",
+        "--speed-min",
+        "250",
+        "--speed-max",
+        "350",
+        "--speed-step",
+        "50",
+        "--lengths",
+        "12",
+        "--mass",
+        "120",
+        "--air-density",
+        "1.0",
+    ]);
+    let rows = numeric_rows(&text);
+    assert_eq!(
+        rows.iter().map(|r| r.0).collect::<Vec<_>>(),
+        [250.0, 300.0, 350.0]
+    );
+    for (v, times) in rows {
+        let mut e = Ejection::new(12.0, v);
+        e.mass = 120.0;
+        e.air_density = 1.0;
+        let t = e.critical_time().unwrap();
+        assert_eq!(times.len(), 1);
+        assert!(
+            (times[0] - t).abs() <= 0.5e-6 + 1e-12,
+            "V = {v}: {} vs {t}",
+            times[0]
+        );
+    }
+}
+
+#[test]
+fn modes_match_the_library() {
+    let text = stdout_of(&["modes"]);
+    let modes = SpineModel::paper().modes();
+    let rows = numeric_rows(&text);
+    assert_eq!(rows.len(), 25);
+    for (k, (mode, cells)) in rows.iter().enumerate() {
+        assert_eq!(*mode as usize, k + 1);
+        let (f, zeta) = (modes.frequencies_hz[k], modes.damping_ratios[k]);
+        assert!(
+            (cells[0] - f).abs() <= 0.5e-4 * 1.01,
+            "mode {}: {} vs {f}",
+            k + 1,
+            cells[0]
+        );
+        assert!(
+            (cells[2] - zeta).abs() <= 0.5e-5 * 1.01,
+            "mode {}: ζ {} vs {zeta}",
+            k + 1,
+            cells[2]
+        );
+    }
+    // First mode near 10 Hz with about a quarter of critical damping (MODEL.md).
+    assert!((9.0..11.0).contains(&rows[0].1[0]), "{}", rows[0].1[0]);
+
+    let text = stdout_of(&["modes", "--shapes", "--count", "3"]);
+    for body in &BODY_NAMES[..25] {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(body))
+            .unwrap_or_else(|| panic!("no shape row for {body}"));
+        assert_eq!(line.split_whitespace().count(), 1 + 3, "{line}");
+    }
+    // The first mode moves every body the same way, the head most.
+    let head: Vec<&str> = text
+        .lines()
+        .find(|l| l.starts_with("Head "))
+        .unwrap()
+        .split_whitespace()
+        .collect();
+    assert_eq!(head[1], "1.0000");
+
+    // With a cushion the pelvis moves: 26 modes, and a lower first frequency.
+    let text = stdout_of(&["modes", "--cushion"]);
+    let rows = numeric_rows(&text);
+    assert_eq!(rows.len(), 26);
+    assert!(rows[0].1[0] < modes.frequencies_hz[0]);
+}
+
+#[test]
+fn subject_template_round_trips() {
+    let toml = stdout_of(&["subject"]);
+    assert_eq!(Subject::from_toml_str(&toml).unwrap(), Subject::paper());
+    let json = stdout_of(&["subject", "--json"]);
+    assert_eq!(Subject::from_json_str(&json).unwrap(), Subject::paper());
+    for name in BODY_NAMES.iter().chain(&DISC_NAMES) {
+        assert!(toml.contains(&format!("{name} = ")), "{name} missing");
+    }
+}
+
+/// Checks that `text` is well-formed XML as far as tags go: every element closed in order,
+/// attributes quoted, entities known.
+fn assert_well_formed(text: &str, file: &Path) {
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = text;
+    let mut roots = 0;
+    while let Some(start) = rest.find('<') {
+        let content = &rest[..start];
+        check_entities(content, file);
+        let end = rest[start..]
+            .find('>')
+            .unwrap_or_else(|| panic!("{}: unclosed tag", file.display()))
+            + start;
+        let tag = &rest[start + 1..end];
+        rest = &rest[end + 1..];
+        if tag.starts_with('?') || tag.starts_with('!') {
+            continue;
+        }
+        if let Some(name) = tag.strip_prefix('/') {
+            let open = stack.pop();
+            assert_eq!(open.as_deref(), Some(name.trim()), "{}", file.display());
+            continue;
+        }
+        let self_closing = tag.ends_with('/');
+        let tag = tag.trim_end_matches('/');
+        let name = tag.split_whitespace().next().expect("a tag name");
+        // Attribute values come in pairs of quotes.
+        assert_eq!(
+            tag.matches('"').count() % 2,
+            0,
+            "{}: <{tag}>",
+            file.display()
+        );
+        check_entities(tag, file);
+        if stack.is_empty() {
+            roots += 1;
+        }
+        if !self_closing {
+            stack.push(name.to_string());
+        }
+    }
+    assert!(stack.is_empty(), "{}: unclosed {stack:?}", file.display());
+    assert_eq!(roots, 1, "{}: one root element", file.display());
+    assert!(
+        rest.trim().is_empty(),
+        "{}: text after the root",
+        file.display()
+    );
+}
+
+fn check_entities(text: &str, file: &Path) {
+    for (i, _) in text.match_indices('&') {
+        let tail = &text[i..];
+        let ok = ["&amp;", "&lt;", "&gt;", "&quot;", "&apos;", "&#"]
+            .iter()
+            .any(|e| tail.starts_with(e));
+        assert!(ok, "{}: bare & in {text}", file.display());
+    }
+}
+
+#[test]
+fn plots_writes_well_formed_figures() {
+    let dir = scratch("figures");
+    let _ = std::fs::remove_dir_all(&dir);
+    let text = stdout_of(&["plots", dir.to_str().unwrap()]);
+    let expected: [(&str, &[&str]); 5] = [
+        (
+            "fig1_critical_time.svg",
+            &[
+                "L = 5 m",
+                "L = 20 m",
+                "critical time t_c (s)",
+                "flight speed V (m/s)",
+            ],
+        ),
+        (
+            "fig2_ramp_pulses.svg",
+            &["H = 1 m", "H = 3 m", "seat acceleration (g)"],
+        ),
+        (
+            "fig5_compression.svg",
+            &["lumbar", "thoracic", "cervical", "compression (mm)"],
+        ),
+        (
+            "fig6_force.svg",
+            &["lumbar", "thoracic", "cervical", "(kN)"],
+        ),
+        ("seat_pulse_dri.svg", &["DRI_max", "acceleration (g)"]),
+    ];
+    for (name, words) in expected {
+        let path = dir.join(name);
+        assert!(text.contains(name), "{name} not reported");
+        let svg = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(svg.trim_start().starts_with("<svg"), "{name}");
+        assert!(svg.trim_end().ends_with("</svg>"), "{name}");
+        assert_well_formed(&svg, &path);
+        assert!(
+            svg.contains("<polyline") || svg.contains("<path"),
+            "{name} has no lines"
+        );
+        for w in words {
+            assert!(svg.contains(w), "{name}: no `{w}`");
+        }
+    }
+    // Every disc is in the compression figure's legend, every vertebra in the force figure's.
+    let fig5 = std::fs::read_to_string(dir.join("fig5_compression.svg")).unwrap();
+    for disc in DISC_NAMES {
+        assert!(
+            fig5.contains(&format!("\n{disc}\n</text>")),
+            "{disc} not in Fig. 5"
+        );
+    }
+    let fig6 = std::fs::read_to_string(dir.join("fig6_force.svg")).unwrap();
+    for body in &BODY_NAMES[..25] {
+        assert!(
+            fig6.contains(&format!("\n{body}\n</text>")),
+            "{body} not in Fig. 6"
+        );
+    }
+}
+
+#[test]
+fn eject_plots_writes_the_run_figures() {
+    let dir = scratch("run_figures");
+    let _ = std::fs::remove_dir_all(&dir);
+    stdout_of(&["eject", "--step", "0.001", "--plots", dir.to_str().unwrap()]);
+    for name in [
+        "fig5_compression.svg",
+        "fig6_force.svg",
+        "seat_pulse_dri.svg",
+    ] {
+        let path = dir.join(name);
+        let svg = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_well_formed(&svg, &path);
+    }
+}
