@@ -85,7 +85,7 @@ pub struct PulseArgs {
           conflicts_with_all = ["tail_height", "critical_time", "tail_distance", "speed"])]
     pub pulse: Option<PathBuf>,
     /// Unit of the acceleration column of --pulse
-    #[arg(long, value_enum, default_value_t = PulseUnit::MetresPerSecondSquared, requires = "pulse")]
+    #[arg(long, value_name = "UNIT", value_enum, default_value_t = PulseUnit::MetresPerSecondSquared, requires = "pulse")]
     pub pulse_unit: PulseUnit,
     // Room for issue 4: `--filter-cfc 60|180|600|1000` (SAE J211 phaseless filter of --pulse),
     // once the core has `spine_ejection::filter`.
