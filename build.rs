@@ -227,8 +227,12 @@ fn generate(text: &str) -> Result<String, String> {
         .unwrap_or_default();
     writeln!(w, "pub const LOG_CATEGORIES: &[&str] = &{categories:?};").unwrap();
     let de = md.default_experiment.as_ref();
-    let stop = de.and_then(|d| d.stop_time).ok_or("no DefaultExperiment stopTime")?;
-    let step = de.and_then(|d| d.step_size).ok_or("no DefaultExperiment stepSize")?;
+    let stop = de
+        .and_then(|d| d.stop_time)
+        .ok_or("no DefaultExperiment stopTime")?;
+    let step = de
+        .and_then(|d| d.step_size)
+        .ok_or("no DefaultExperiment stepSize")?;
     writeln!(w, "pub const DEFAULT_STOP_TIME: f64 = {stop:?};").unwrap();
     writeln!(w, "pub const DEFAULT_STEP_SIZE: f64 = {step:?};").unwrap();
     writeln!(w, "pub const ENUMERATIONS: &[(&str, &[(&str, i32)])] = &[").unwrap();

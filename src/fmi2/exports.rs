@@ -194,7 +194,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         Err(_) => "internal error".to_owned(),
     };
     // SAFETY: FMI contract; a name that is not a string is reported as empty.
-    let name = unsafe { string(instanceName, "") }.ok().flatten().unwrap_or("");
+    let name = unsafe { string(instanceName, "") }
+        .ok()
+        .flatten()
+        .unwrap_or("");
     emit(
         &callbacks,
         &c_string(name),
@@ -242,7 +245,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     // SAFETY: FMI contract.
     unsafe {
         call(c, "fmi2SetupExperiment", |inst| {
-            inst.setup_experiment(startTime, (stopTimeDefined != fmi2False).then_some(stopTime))
+            inst.setup_experiment(
+                startTime,
+                (stopTimeDefined != fmi2False).then_some(stopTime),
+            )
         })
     }
 }
@@ -252,7 +258,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+    unsafe {
+        call(c, "fmi2EnterInitializationMode", |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -260,7 +270,11 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+    unsafe {
+        call(c, "fmi2ExitInitializationMode", |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -931,5 +945,11 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     _nx: usize,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2GetNominalsOfContinuousStates", |_| Err(NO_ME.into())) }
+    unsafe {
+        call(
+            c,
+            "fmi2GetNominalsOfContinuousStates",
+            |_| Err(NO_ME.into()),
+        )
+    }
 }

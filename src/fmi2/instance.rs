@@ -167,9 +167,10 @@ impl Parameters {
                     .ok_or(format!("{} must be finite and positive, got {x}", v.name))
             };
             let non_negative = || {
-                (x.is_finite() && x >= 0.0)
-                    .then_some(())
-                    .ok_or(format!("{} must be finite and non-negative, got {x}", v.name))
+                (x.is_finite() && x >= 0.0).then_some(()).ok_or(format!(
+                    "{} must be finite and non-negative, got {x}",
+                    v.name
+                ))
             };
             match binding {
                 Binding::Mass(_) | Binding::Stiffness(_) | Binding::NewmarkStep => positive()?,
@@ -429,7 +430,9 @@ impl Instance {
             );
         }
         if fmu_type != fmi2CoSimulation {
-            return Err(format!("fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"));
+            return Err(format!(
+                "fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"
+            ));
         }
         if guid != GUID {
             return Err(format!(
@@ -611,7 +614,10 @@ impl Instance {
             .iter()
             .map(|&vr| self.bound(vr, &[Kind::Real], "fmi2GetReal"))
             .collect::<Result<_, _>>()?;
-        let outputs = if bound.iter().any(|b| matches!(b.binding, Binding::Output(_))) {
+        let outputs = if bound
+            .iter()
+            .any(|b| matches!(b.binding, Binding::Output(_)))
+        {
             Some(self.outputs()?)
         } else {
             None
@@ -655,10 +661,7 @@ impl Instance {
         match variable.causality {
             Causality::Input => Ok(()),
             Causality::Parameter
-                if matches!(
-                    self.phase,
-                    Phase::Instantiated | Phase::InitializationMode
-                ) =>
+                if matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) =>
             {
                 Ok(())
             }

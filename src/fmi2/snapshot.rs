@@ -75,22 +75,32 @@ impl<'a> Reader<'a> {
         Ok(self.take(1)?[0])
     }
     fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
     fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+        Ok(i32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
     fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn bool(&mut self, what: &str) -> Result<bool, String> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("invalid flag {b} for {what} in the serialized state")),
+            b => Err(format!(
+                "invalid flag {b} for {what} in the serialized state"
+            )),
         }
     }
     fn opt(&mut self, what: &str) -> Result<Option<f64>, String> {
@@ -181,7 +191,9 @@ impl Snapshot {
             return Err("the serialized state is truncated".into());
         }
         let (body, crc) = bytes.split_at(bytes.len() - 4);
-        let mut r = Reader { bytes: &body[MAGIC.len()..] };
+        let mut r = Reader {
+            bytes: &body[MAGIC.len()..],
+        };
         let version = r.u32()?;
         if version != FORMAT_VERSION {
             return Err(format!(
