@@ -13,7 +13,11 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+import fmpy_compat  # noqa: E402
 import spine_reference as ref  # noqa: E402
+
+fmpy_compat.patch_input_derivative_buffer()
+LOG = fmpy_compat.install_session_logger()
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -42,6 +46,13 @@ def unzipdir(fmu, tmp_path_factory) -> str:
     """The FMU extracted once for the session (FMPy simulates from a folder as from a file)."""
     from fmpy import extract
     return extract(str(fmu), unzipdir=str(tmp_path_factory.mktemp("SpineEjection")))
+
+
+@pytest.fixture
+def fmu_log():
+    """The messages the FMU logs during one test."""
+    LOG.clear()
+    return LOG
 
 
 @pytest.fixture(scope="session")

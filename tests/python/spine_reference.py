@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import expm
+from scipy.optimize import brentq
 
 BODIES = ["Head"] + [f"C{i}" for i in range(1, 8)] + [f"T{i}" for i in range(1, 13)] \
     + [f"L{i}" for i in range(1, 6)] + ["Pelvis"]
@@ -141,6 +142,26 @@ def _dri_transition(h: float, cache: dict = {}) -> np.ndarray:  # noqa: B006 (a 
     return cache[h]
 
 
+def dri_step(dri: np.ndarray, h: float, a0: float, a1: float) -> tuple[np.ndarray, float]:
+    """Advances the DRI oscillator over a step with a linear input; returns the new (delta,
+    delta') and the largest DRI reached within the step, ends included (the continuous-time
+    maximum, found where delta' crosses zero downwards, by Brent's method)."""
+    def at(tau):
+        return (_dri_transition(tau) @ np.array([dri[0], dri[1], a0, (a1 - a0) / h]))[:2] \
+            if tau > 0 else np.array(dri, dtype=float)
+
+    end = at(h)
+    peak = max(dri[0], end[0])
+    # Sub-intervals far shorter than the damped half period hold at most one turning point.
+    taus = np.linspace(0.0, h, max(2, int(np.ceil(h / 2e-3)) + 1))
+    rates = [at(t)[1] for t in taus]
+    for (t0, r0), (t1, r1) in zip(zip(taus, rates), zip(taus[1:], rates[1:])):
+        if r0 > 0 > r1:
+            tau = brentq(lambda t: at(t)[1], t0, t1, xtol=1e-15, rtol=1e-15)
+            peak = max(peak, at(tau)[0])
+    return end, DRI_OMEGA ** 2 * peak / G
+
+
 def simulate_steps(model: SpineModel, steps, output_input=None) -> tuple[np.ndarray, dict]:
     """Runs `steps`, a list of (h, a_start, a_end), from rest (static equilibrium).
 
@@ -158,8 +179,8 @@ def simulate_steps(model: SpineModel, steps, output_input=None) -> tuple[np.ndar
     rows = [model.outputs(z, a0_out, dri, dri_max)]
     for k, (h, a0, a1) in enumerate(steps):
         z = model.step(z, h, a0, a1)
-        dri = (_dri_transition(h) @ np.array([dri[0], dri[1], a0, (a1 - a0) / h]))[:2]
-        dri_max = max(dri_max, DRI_OMEGA ** 2 * dri[0] / G)
+        dri, peak = dri_step(dri, h, a0, a1)
+        dri_max = max(dri_max, peak)
         t += h
         times.append(t)
         a_out = output_input[k + 1] if output_input is not None else a1

@@ -13,24 +13,11 @@ import spine_reference as ref
 from conftest import ramp_signal
 
 
-class Log:
-    """An FMI logger callback that keeps every message."""
-
-    def __init__(self):
-        self.messages = []
-
-    def __call__(self, env, instance, status, category, message):
-        self.messages.append((status, (category or b"").decode(), (message or b"").decode()))
-
-    def text(self):
-        return "\n".join(m for _, _, m in self.messages)
-
-
-def simulate(unzipdir, start_values=None, signal=None, log=None):
+def simulate(unzipdir, start_values=None, signal=None):
+    # No logger= here: the session's logger (conftest, fmpy_compat) receives the messages.
     return simulate_fmu(unzipdir, fmi_type="CoSimulation", stop_time=0.5, output_interval=1e-3,
                         input=ramp_signal() if signal is None else signal,
-                        set_input_derivatives=True, start_values=start_values or {},
-                        logger=log)
+                        set_input_derivatives=True, start_values=start_values or {})
 
 
 BAD_PARAMETERS = [
@@ -45,24 +32,24 @@ BAD_PARAMETERS = [
 
 @pytest.mark.parametrize("start_values, name", BAD_PARAMETERS,
                          ids=[n + "=" + str(list(s.values())[-1]) for s, n in BAD_PARAMETERS])
-def test_invalid_parameter_is_refused_at_initialization(unzipdir, start_values, name):
-    log = Log()
+def test_invalid_parameter_is_refused_at_initialization(unzipdir, fmu_log, start_values, name):
+    log = fmu_log
     with pytest.raises(FMICallException) as raised:
-        simulate(unzipdir, start_values, log=log)
+        simulate(unzipdir, start_values)
     assert raised.value.status == fmi2Error
     assert raised.value.function == "fmi2ExitInitializationMode"
     assert name in log.text(), f"no logged message names {name}: {log.messages}"
 
 
-def test_non_finite_input_fails_the_step(unzipdir):
+def test_non_finite_input_fails_the_step(unzipdir, fmu_log):
     k0, tc = ref.paper_ramp()
     signal = ramp_signal()
     signal = np.sort(np.concatenate([signal, np.array([(0.1, math.nan), (0.1, math.nan)],
                                                       dtype=signal.dtype)]), order="time",
                      kind="stable")
-    log = Log()
+    log = fmu_log
     with pytest.raises(FMICallException) as raised:
-        simulate(unzipdir, signal=signal, log=log)
+        simulate(unzipdir, signal=signal)
     assert raised.value.status == fmi2Error
     # The FMU may refuse the value where it is set or where it is used; both are clean.
     assert raised.value.function in {"fmi2DoStep", "fmi2SetReal", "fmi2SetRealInputDerivatives"}
@@ -74,13 +61,14 @@ def test_unknown_variable_is_refused_by_fmpy(unzipdir):
         simulate(unzipdir, {"no_such_variable": 1.0})
 
 
-def test_the_process_still_simulates_cleanly_afterwards(unzipdir):
+def test_the_process_still_simulates_cleanly_afterwards(unzipdir, fmu_log):
     # Run after the failures above (pytest keeps file order): same library, fresh instance.
     for start_values, _ in BAD_PARAMETERS[:2]:
         with pytest.raises(FMICallException):
             simulate(unzipdir, start_values)
-    log = Log()
-    result = simulate(unzipdir, log=log)
+    log = fmu_log
+    log.clear()
+    result = simulate(unzipdir)
     steps, seen = ref.ramp_steps(1e-3)
     _, expected = ref.simulate_steps(ref.SpineModel(), steps, seen)
     np.testing.assert_allclose(result["L5_S1.compression"], expected["L5_S1.compression"],

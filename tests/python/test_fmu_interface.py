@@ -5,7 +5,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy import validate_fmu
+from fmpy.validation import validate_fmu
 from fmpy.fmi2 import FMU2Slave
 
 import spine_reference as ref
@@ -59,7 +59,9 @@ def test_direct_feedthrough_is_exactly_what_the_model_structure_declares(unzipdi
         before = np.array(fmu.getReal(vrs))
         fmu.setReal([u.valueReference], [300.0])
         after = np.array(fmu.getReal(vrs))
-        changed = {n for n, b, a in zip(ref.OUTPUTS, before, after) if b != a}
+        # (m (x'' + a) is computed as m ((r - a) + a) for the other bodies: rounding only.)
+        changed = {n for n, b, a in zip(ref.OUTPUTS, before, after)
+                   if abs(a - b) > 1e-9 * max(abs(b), 1.0)}
         assert changed == ref.FEEDTHROUGH
         pelvis = ref.OUTPUTS.index("Pelvis.force")
         assert after[pelvis] - before[pelvis] == pytest.approx(ref.MASSES[25] * 200.0, rel=1e-12)

@@ -50,13 +50,8 @@ def test_with_input_derivatives_matches_the_core_csv(results, core_csv, interval
     stride = round(interval / (core_csv["time"][1] - core_csv["time"][0]))
     core = {name: values[::stride] for name, values in core_csv.items()}
     np.testing.assert_allclose(result["time"], core["time"], atol=1e-9)
-    # DRI_max is a maximum over the samples: equal on the core's own grid, else no larger.
-    instantaneous = [n for n in ref.OUTPUTS if n != "DRI_max"]
-    assert_outputs_close(result, core, instantaneous, rtol=1e-8, label=f"h={interval}: ")
-    if stride == 1:
-        np.testing.assert_allclose(result["DRI_max"], core["DRI_max"], rtol=1e-9)
-    assert result["DRI_max"][-1] <= core_csv["DRI_max"][-1] * (1 + 1e-9)
-    assert result["DRI_max"][-1] >= core_csv["DRI_max"][-1] * 0.98
+    # DRI_max included: it is the continuous-time maximum, whatever the step.
+    assert_outputs_close(result, core, ref.OUTPUTS, rtol=1e-8, label=f"h={interval}: ")
 
 
 def test_held_input_converges_to_the_core_csv_at_first_order(results, core_csv):

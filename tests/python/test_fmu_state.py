@@ -42,6 +42,13 @@ def run(fmu, refs, k_start, k_stop):
     return np.array(rows)
 
 
+def release(fmu):
+    try:
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+
+
 def test_rollback_gives_identical_outputs(unzipdir, model_description, refs):
     fmu = instantiate(unzipdir, model_description)
     try:
@@ -53,8 +60,7 @@ def test_rollback_gives_identical_outputs(unzipdir, model_description, refs):
         assert np.array_equal(first, again)  # bit for bit
         fmu.freeFMUstate(state)
     finally:
-        fmu.terminate()
-        fmu.freeInstance()
+        release(fmu)
 
 
 def test_serialised_state_restores_in_this_and_another_instance(unzipdir, model_description,
@@ -79,26 +85,26 @@ def test_serialised_state_restores_in_this_and_another_instance(unzipdir, model_
         assert np.array_equal(run(b, refs, 150, 300), first)
         b.freeFMUstate(other)
     finally:
-        for fmu in (a, b):
-            fmu.terminate()
-            fmu.freeInstance()
+        release(a)
+        release(b)
 
 
 def test_corrupted_or_truncated_bytes_are_refused(unzipdir, model_description, refs):
+    """Refused with fmi2Error; as FMI 2.0 allows after an error, the simulation then goes on
+    from a state stored before it (fmi2SetFMUstate), and gives what an undisturbed run gives."""
     fmu = instantiate(unzipdir, model_description)
     try:
         run(fmu, refs, 0, 10)
         state = fmu.getFMUstate()
         data = fmu.serializeFMUstate(state)
-        fmu.freeFMUstate(state)
+        undisturbed = run(fmu, refs, 10, 20)
         corrupted = bytearray(data)
         corrupted[len(corrupted) // 2] ^= 0xFF
         for bad in (bytes(corrupted), data[: len(data) // 2], b"", b"not a state" * 10):
             with pytest.raises(FMICallException):
                 fmu.deSerializeFMUstate(bad)
-        # The instance is still usable.
-        out = run(fmu, refs, 10, 20)
-        assert np.all(np.isfinite(out))
+        fmu.setFMUstate(state)
+        assert np.array_equal(run(fmu, refs, 10, 20), undisturbed)
+        fmu.freeFMUstate(state)
     finally:
-        fmu.terminate()
-        fmu.freeInstance()
+        release(fmu)

@@ -58,10 +58,8 @@ def test_exact_step_does_not_depend_on_the_step_size():
     fine_t, fine = ref.simulate_steps(model, ref.ramp_steps(1e-3)[0])
     sub = {name: values[::10] for name, values in fine.items()}
     np.testing.assert_allclose(coarse_t, fine_t[::10], atol=1e-12)
-    # DRI_max is a running maximum over the samples, so it depends on where they fall.
-    instantaneous = [name for name in ref.OUTPUTS if name != "DRI_max"]
-    assert_outputs_close(coarse, sub, instantaneous, rtol=1e-9)
-    assert coarse["DRI_max"][-1] <= fine["DRI_max"][-1] + 1e-12
+    # DRI_max is the continuous-time maximum, so it does not depend on the step either.
+    assert_outputs_close(coarse, sub, ref.OUTPUTS, rtol=1e-9)
 
 
 def test_python_model_reproduces_the_core_csv(core_csv):
