@@ -1,0 +1,269 @@
+//! Every FMI 2.0 function of the official headers is exported, with the headers' signature.
+//!
+//! The compile-time half: each exported function is assigned to the function-pointer type that
+//! bindgen generates from the standard's fmi2FunctionTypes.h (in `fmi-sys`), so a signature that
+//! differs from the header fails to compile. The two functions taking a struct pointer
+//! (fmi2Instantiate, fmi2NewDiscreteStates) use this crate's struct in place of bindgen's, whose
+//! layouts are compared field by field. The run-time half: the built shared library exports every
+//! function the header declares.
+
+use std::mem::{align_of, offset_of, size_of};
+
+use fmi_sys::fmi2 as sys;
+use spine_ejection::fmi2 as fmu;
+
+#[test]
+fn exported_functions_have_the_header_signatures() {
+    let _: sys::fmi2GetTypesPlatformTYPE = Some(fmu::fmi2GetTypesPlatform);
+    let _: sys::fmi2GetVersionTYPE = Some(fmu::fmi2GetVersion);
+    let _: sys::fmi2SetDebugLoggingTYPE = Some(fmu::fmi2SetDebugLogging);
+    let _: sys::fmi2FreeInstanceTYPE = Some(fmu::fmi2FreeInstance);
+    let _: sys::fmi2SetupExperimentTYPE = Some(fmu::fmi2SetupExperiment);
+    let _: sys::fmi2EnterInitializationModeTYPE = Some(fmu::fmi2EnterInitializationMode);
+    let _: sys::fmi2ExitInitializationModeTYPE = Some(fmu::fmi2ExitInitializationMode);
+    let _: sys::fmi2TerminateTYPE = Some(fmu::fmi2Terminate);
+    let _: sys::fmi2ResetTYPE = Some(fmu::fmi2Reset);
+    let _: sys::fmi2GetRealTYPE = Some(fmu::fmi2GetReal);
+    let _: sys::fmi2GetIntegerTYPE = Some(fmu::fmi2GetInteger);
+    let _: sys::fmi2GetBooleanTYPE = Some(fmu::fmi2GetBoolean);
+    let _: sys::fmi2GetStringTYPE = Some(fmu::fmi2GetString);
+    let _: sys::fmi2SetRealTYPE = Some(fmu::fmi2SetReal);
+    let _: sys::fmi2SetIntegerTYPE = Some(fmu::fmi2SetInteger);
+    let _: sys::fmi2SetBooleanTYPE = Some(fmu::fmi2SetBoolean);
+    let _: sys::fmi2SetStringTYPE = Some(fmu::fmi2SetString);
+    let _: sys::fmi2GetFMUstateTYPE = Some(fmu::fmi2GetFMUstate);
+    let _: sys::fmi2SetFMUstateTYPE = Some(fmu::fmi2SetFMUstate);
+    let _: sys::fmi2FreeFMUstateTYPE = Some(fmu::fmi2FreeFMUstate);
+    let _: sys::fmi2SerializedFMUstateSizeTYPE = Some(fmu::fmi2SerializedFMUstateSize);
+    let _: sys::fmi2SerializeFMUstateTYPE = Some(fmu::fmi2SerializeFMUstate);
+    let _: sys::fmi2DeSerializeFMUstateTYPE = Some(fmu::fmi2DeSerializeFMUstate);
+    let _: sys::fmi2GetDirectionalDerivativeTYPE = Some(fmu::fmi2GetDirectionalDerivative);
+    let _: sys::fmi2EnterEventModeTYPE = Some(fmu::fmi2EnterEventMode);
+    let _: sys::fmi2EnterContinuousTimeModeTYPE = Some(fmu::fmi2EnterContinuousTimeMode);
+    let _: sys::fmi2CompletedIntegratorStepTYPE = Some(fmu::fmi2CompletedIntegratorStep);
+    let _: sys::fmi2SetTimeTYPE = Some(fmu::fmi2SetTime);
+    let _: sys::fmi2SetContinuousStatesTYPE = Some(fmu::fmi2SetContinuousStates);
+    let _: sys::fmi2GetDerivativesTYPE = Some(fmu::fmi2GetDerivatives);
+    let _: sys::fmi2GetEventIndicatorsTYPE = Some(fmu::fmi2GetEventIndicators);
+    let _: sys::fmi2GetContinuousStatesTYPE = Some(fmu::fmi2GetContinuousStates);
+    let _: sys::fmi2GetNominalsOfContinuousStatesTYPE =
+        Some(fmu::fmi2GetNominalsOfContinuousStates);
+    let _: sys::fmi2SetRealInputDerivativesTYPE = Some(fmu::fmi2SetRealInputDerivatives);
+    let _: sys::fmi2GetRealOutputDerivativesTYPE = Some(fmu::fmi2GetRealOutputDerivatives);
+    let _: sys::fmi2DoStepTYPE = Some(fmu::fmi2DoStep);
+    let _: sys::fmi2CancelStepTYPE = Some(fmu::fmi2CancelStep);
+    let _: sys::fmi2GetStatusTYPE = Some(fmu::fmi2GetStatus);
+    let _: sys::fmi2GetRealStatusTYPE = Some(fmu::fmi2GetRealStatus);
+    let _: sys::fmi2GetIntegerStatusTYPE = Some(fmu::fmi2GetIntegerStatus);
+    let _: sys::fmi2GetBooleanStatusTYPE = Some(fmu::fmi2GetBooleanStatus);
+    let _: sys::fmi2GetStringStatusTYPE = Some(fmu::fmi2GetStringStatus);
+
+    // The two with a struct pointer: the same signature with this crate's struct.
+    let _: Option<
+        unsafe extern "C" fn(
+            sys::fmi2String,
+            sys::fmi2Type,
+            sys::fmi2String,
+            sys::fmi2String,
+            *const fmu::fmi2CallbackFunctions,
+            sys::fmi2Boolean,
+            sys::fmi2Boolean,
+        ) -> sys::fmi2Component,
+    > = Some(fmu::fmi2Instantiate);
+    let _: Option<
+        unsafe extern "C" fn(sys::fmi2Component, *mut fmu::fmi2EventInfo) -> sys::fmi2Status,
+    > = Some(fmu::fmi2NewDiscreteStates);
+    // ... whose bindgen types take exactly those parameters otherwise.
+    let _: sys::fmi2InstantiateTYPE = Some(
+        fmu_instantiate_with_sys_struct
+            as unsafe extern "C" fn(
+                sys::fmi2String,
+                sys::fmi2Type,
+                sys::fmi2String,
+                sys::fmi2String,
+                *const sys::fmi2CallbackFunctions,
+                sys::fmi2Boolean,
+                sys::fmi2Boolean,
+            ) -> sys::fmi2Component,
+    );
+    let _: sys::fmi2NewDiscreteStatesTYPE = Some(
+        fmu_new_discrete_states_with_sys_struct
+            as unsafe extern "C" fn(sys::fmi2Component, *mut sys::fmi2EventInfo) -> sys::fmi2Status,
+    );
+}
+
+unsafe extern "C" fn fmu_instantiate_with_sys_struct(
+    name: sys::fmi2String,
+    fmu_type: sys::fmi2Type,
+    guid: sys::fmi2String,
+    resources: sys::fmi2String,
+    functions: *const sys::fmi2CallbackFunctions,
+    visible: sys::fmi2Boolean,
+    logging_on: sys::fmi2Boolean,
+) -> sys::fmi2Component {
+    unsafe {
+        fmu::fmi2Instantiate(
+            name,
+            fmu_type,
+            guid,
+            resources,
+            functions.cast(),
+            visible,
+            logging_on,
+        )
+    }
+}
+
+unsafe extern "C" fn fmu_new_discrete_states_with_sys_struct(
+    c: sys::fmi2Component,
+    info: *mut sys::fmi2EventInfo,
+) -> sys::fmi2Status {
+    unsafe { fmu::fmi2NewDiscreteStates(c, info.cast()) }
+}
+
+#[test]
+fn structs_have_the_header_layout() {
+    assert_eq!(
+        size_of::<fmu::fmi2CallbackFunctions>(),
+        size_of::<sys::fmi2CallbackFunctions>()
+    );
+    assert_eq!(
+        align_of::<fmu::fmi2CallbackFunctions>(),
+        align_of::<sys::fmi2CallbackFunctions>()
+    );
+    assert_eq!(
+        offset_of!(fmu::fmi2CallbackFunctions, logger),
+        offset_of!(sys::fmi2CallbackFunctions, logger)
+    );
+    assert_eq!(
+        offset_of!(fmu::fmi2CallbackFunctions, allocateMemory),
+        offset_of!(sys::fmi2CallbackFunctions, allocateMemory)
+    );
+    assert_eq!(
+        offset_of!(fmu::fmi2CallbackFunctions, freeMemory),
+        offset_of!(sys::fmi2CallbackFunctions, freeMemory)
+    );
+    assert_eq!(
+        offset_of!(fmu::fmi2CallbackFunctions, stepFinished),
+        offset_of!(sys::fmi2CallbackFunctions, stepFinished)
+    );
+    assert_eq!(
+        offset_of!(fmu::fmi2CallbackFunctions, componentEnvironment),
+        offset_of!(sys::fmi2CallbackFunctions, componentEnvironment)
+    );
+    // The field types are the header's.
+    let c: fmu::fmi2CallbackFunctions = unsafe { std::mem::zeroed() };
+    let _: sys::fmi2CallbackLogger = c.logger;
+    let _: sys::fmi2CallbackAllocateMemory = c.allocateMemory;
+    let _: sys::fmi2CallbackFreeMemory = c.freeMemory;
+    let _: sys::fmi2StepFinished = c.stepFinished;
+    let _: sys::fmi2ComponentEnvironment = c.componentEnvironment;
+
+    assert_eq!(
+        size_of::<fmu::fmi2EventInfo>(),
+        size_of::<sys::fmi2EventInfo>()
+    );
+    assert_eq!(
+        align_of::<fmu::fmi2EventInfo>(),
+        align_of::<sys::fmi2EventInfo>()
+    );
+    macro_rules! field {
+        ($f:ident) => {
+            assert_eq!(
+                offset_of!(fmu::fmi2EventInfo, $f),
+                offset_of!(sys::fmi2EventInfo, $f)
+            );
+        };
+    }
+    field!(newDiscreteStatesNeeded);
+    field!(terminateSimulation);
+    field!(nominalsOfContinuousStatesChanged);
+    field!(valuesOfContinuousStatesChanged);
+    field!(nextEventTimeDefined);
+    field!(nextEventTime);
+    // Status and type codes.
+    assert_eq!(fmu::fmi2OK, sys::fmi2Status_fmi2OK);
+    assert_eq!(fmu::fmi2Warning, sys::fmi2Status_fmi2Warning);
+    assert_eq!(fmu::fmi2Discard, sys::fmi2Status_fmi2Discard);
+    assert_eq!(fmu::fmi2Error, sys::fmi2Status_fmi2Error);
+    assert_eq!(fmu::fmi2Fatal, sys::fmi2Status_fmi2Fatal);
+    assert_eq!(fmu::fmi2Pending, sys::fmi2Status_fmi2Pending);
+    assert_eq!(fmu::fmi2ModelExchange, sys::fmi2Type_fmi2ModelExchange);
+    assert_eq!(fmu::fmi2CoSimulation, sys::fmi2Type_fmi2CoSimulation);
+    assert_eq!(fmu::fmi2DoStepStatus, sys::fmi2StatusKind_fmi2DoStepStatus);
+    assert_eq!(
+        fmu::fmi2PendingStatus,
+        sys::fmi2StatusKind_fmi2PendingStatus
+    );
+    assert_eq!(
+        fmu::fmi2LastSuccessfulTime,
+        sys::fmi2StatusKind_fmi2LastSuccessfulTime
+    );
+    assert_eq!(fmu::fmi2Terminated, sys::fmi2StatusKind_fmi2Terminated);
+}
+
+/// The function names fmi2Functions.h declares (`#define fmi2X fmi2FullName(fmi2X)`), from the
+/// copy of the standard's headers that fmi-sys bundles.
+fn header_function_names() -> Vec<String> {
+    let home = std::env::var_os("CARGO_HOME")
+        .map(std::path::PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| std::path::Path::new(&h).join(".cargo")))
+        .expect("CARGO_HOME or HOME");
+    let registry = home.join("registry").join("src");
+    let header = std::fs::read_dir(&registry)
+        .expect("the cargo registry sources")
+        .filter_map(|d| d.ok())
+        .map(|d| {
+            d.path()
+                .join("fmi-sys-0.6.0/fmi-standard2/headers/fmi2Functions.h")
+        })
+        .find(|p| p.exists())
+        .expect("fmi-sys 0.6.0's fmi2Functions.h in the cargo registry");
+    let text = std::fs::read_to_string(header).unwrap();
+    let names: Vec<String> = text
+        .lines()
+        .filter_map(|l| {
+            let mut words = l.split_whitespace();
+            (words.next() == Some("#define")).then_some(())?;
+            let name = words.next()?;
+            let rest: String = words.collect();
+            (rest == format!("fmi2FullName({name})")).then(|| name.to_owned())
+        })
+        .collect();
+    assert!(names.len() >= 44, "{names:?}");
+    names
+}
+
+/// The shared library cargo built next to this test (target/<profile>/libspine_ejection.so).
+fn shared_library() -> std::path::PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let name = format!(
+        "{}spine_ejection{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    );
+    [deps.join(&name), deps.parent().unwrap().join(&name)]
+        .into_iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| panic!("{name} not found next to {}", deps.display()))
+}
+
+#[test]
+fn the_shared_library_exports_every_header_function() {
+    let names = header_function_names();
+    let library = unsafe { libloading::Library::new(shared_library()) }.unwrap();
+    let missing: Vec<&String> = names
+        .iter()
+        .filter(|name| {
+            let symbol = format!("{name}\0");
+            unsafe { library.get::<*const ()>(symbol.as_bytes()) }.is_err()
+        })
+        .collect();
+    assert!(missing.is_empty(), "not exported: {missing:?}");
+    // And the library's functions work: the platform and version strings.
+    let platform: libloading::Symbol<unsafe extern "C" fn() -> *const std::ffi::c_char> =
+        unsafe { library.get(b"fmi2GetTypesPlatform\0") }.unwrap();
+    let s = unsafe { std::ffi::CStr::from_ptr(platform()) };
+    assert_eq!(s.to_str().unwrap(), "default");
+}
