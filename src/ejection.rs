@@ -9,8 +9,8 @@ pub const DRAG_COEFFICIENT: f64 = 1.0;
 pub const AIR_DENSITY: f64 = 1.202;
 /// Frontal area of a seated man (m², paper).
 pub const FRONTAL_AREA: f64 = 0.8;
-/// Ejected mass (kg): pilot with seat and equipment. The paper gives none; 100 kg puts the
-/// critical time at 0.25 s for a 12 m tail distance at about 300 m/s, the paper's choice.
+/// Ejected mass (kg): pilot with seat and equipment. The paper gives none; with 100 kg, tail
+/// distances of 10–15 m at 300 m/s give t_c = 0.24–0.29 s, around the paper's choice of 0.25 s.
 pub const EJECTED_MASS: f64 = 100.0;
 
 /// Inputs of the critical-time problem.

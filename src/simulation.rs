@@ -3,7 +3,7 @@
 use nalgebra::DVector;
 
 use crate::Error;
-use crate::dri::dri_integrator;
+use crate::dri::DriModel;
 use crate::lti::ExactIntegrator;
 use crate::model::SpineModel;
 use crate::newmark::{NewmarkIntegrator, NewmarkParameters};
@@ -62,7 +62,7 @@ enum Integrator {
 pub struct Simulation {
     model: SpineModel,
     integrator: Integrator,
-    dri: ExactIntegrator,
+    dri: DriModel,
     state: State,
 }
 
@@ -96,7 +96,7 @@ impl Simulation {
         Ok(Self {
             model,
             integrator,
-            dri: dri_integrator(),
+            dri: DriModel::default(),
             state,
         })
     }
@@ -193,10 +193,8 @@ impl Simulation {
                 }
             }
         }
-        let mut dri = DVector::from_column_slice(&state.dri);
-        self.dri.advance(&mut dri, h, a_start, a_end);
-        state.dri = [dri[0], dri[1]];
-        state.dri_max = state.dri_max.max(crate::dri::dri_of(dri[0]));
+        let peak = self.dri.advance(&mut state.dri, h, a_start, a_end);
+        state.dri_max = state.dri_max.max(peak);
         state.time += h;
         Ok(())
     }

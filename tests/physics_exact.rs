@@ -1,0 +1,175 @@
+//! The exact integrator: consistent with itself at every step size, and with closed forms.
+
+mod common;
+
+use common::{max_relative_difference, paper_pulse};
+use nalgebra::DVector;
+use spine_ejection::dri::{DRI_OMEGA, DRI_ZETA, dri_state_space};
+use spine_ejection::lti::ExactIntegrator;
+use spine_ejection::{Outputs, Quantity, Simulation, Solver, SpineModel, simulate};
+
+/// Outputs every 10 ms of the paper's scenario run at a fixed `step`, driving the simulation
+/// directly so that a 1 µs run does not hold half a million samples.
+fn paper_run_every_10_ms(step: f64) -> Vec<Outputs> {
+    let pulse = paper_pulse();
+    let mut sim = Simulation::new(SpineModel::paper(), Solver::Exact).unwrap();
+    let per_sample = (0.01 / step).round() as usize;
+    let mut samples = vec![sim.outputs(0.0)];
+    for k in 0..50 * per_sample {
+        let (t0, t1) = (k as f64 * step, (k + 1) as f64 * step);
+        sim.advance(step, pulse.right_value(t0), pulse.left_value(t1))
+            .unwrap();
+        if (k + 1) % per_sample == 0 {
+            samples.push(sim.outputs(pulse.left_value(t1)));
+        }
+    }
+    samples
+}
+
+#[test]
+fn exact_solution_is_the_same_at_every_step_size() {
+    let reference = paper_run_every_10_ms(1e-6);
+    for step in [1e-5, 1e-4, 1e-3, 1e-2] {
+        let run = paper_run_every_10_ms(step);
+        for q in Quantity::all(false) {
+            let peak = reference.iter().map(|o| o.get(q).abs()).fold(0.0, f64::max);
+            for (r, o) in reference.iter().zip(&run) {
+                let difference = (r.get(q) - o.get(q)).abs() / peak;
+                assert!(
+                    difference < 1e-9,
+                    "step {step}, {}: {difference:e}",
+                    q.name()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn steps_that_straddle_the_end_of_the_ramp_are_split_there() {
+    // 0.25 s is not a multiple of 0.03 s: the run must still follow the jump at t_c exactly.
+    let quantities = Quantity::all(false);
+    let reference = simulate(
+        SpineModel::paper(),
+        Solver::Exact,
+        &paper_pulse(),
+        0.48,
+        1e-4,
+    )
+    .unwrap();
+    let run = simulate(
+        SpineModel::paper(),
+        Solver::Exact,
+        &paper_pulse(),
+        0.48,
+        0.03,
+    )
+    .unwrap();
+    let difference = max_relative_difference(&reference, &run, &quantities);
+    assert!(difference < 1e-9, "relative difference {difference:e}");
+}
+
+/// Response of q̈ + 2ζω q̇ + ω² q = c·t from rest (closed form).
+fn damped_ramp_response(omega: f64, zeta: f64, c: f64, t: f64) -> f64 {
+    let slope = c / (omega * omega);
+    let offset = -2.0 * zeta * c / omega.powi(3);
+    let omega_d = omega * (1.0 - zeta * zeta).sqrt();
+    let c1 = -offset;
+    let c2 = (zeta * omega * c1 - slope) / omega_d;
+    slope * t
+        + offset
+        + (-zeta * omega * t).exp() * (c1 * (omega_d * t).cos() + c2 * (omega_d * t).sin())
+}
+
+#[test]
+fn one_degree_of_freedom_matches_the_closed_form() {
+    let (a, b) = dri_state_space();
+    let mut integrator = ExactIntegrator::new(a, b);
+    let rate = 768.0;
+    for step in [1e-6, 1e-3, 0.037] {
+        let mut state = DVector::zeros(2);
+        let mut t = 0.0;
+        let steps = (0.3 / step) as usize;
+        for _ in 0..steps {
+            integrator.advance(&mut state, step, rate * t, rate * (t + step));
+            t += step;
+        }
+        let exact = damped_ramp_response(DRI_OMEGA, DRI_ZETA, rate, t);
+        let error = (state[0] - exact).abs() / exact.abs();
+        assert!(
+            error < 1e-10,
+            "step {step}: {} vs {exact}: {error:e}",
+            state[0]
+        );
+    }
+}
+
+#[test]
+fn spine_matches_modal_superposition_of_closed_forms() {
+    // Rayleigh damping is classical, so each undamped mode is an independent oscillator.
+    let model = SpineModel::paper();
+    let modes = model.modes();
+    let n = model.dof();
+    let rate = 768.0;
+    let t_end = 0.2;
+    let mut x_modal = vec![0.0; n];
+    for i in 0..n {
+        let shape = modes.shapes.column(i);
+        let omega = std::f64::consts::TAU * modes.frequencies_hz[i];
+        let participation: f64 = (0..n).map(|r| shape[r] * model.masses()[r]).sum();
+        let zeta = modes.damping_ratios[i];
+        let q = if zeta < 1.0 {
+            damped_ramp_response(omega, zeta, -participation * rate, t_end)
+        } else {
+            overdamped_ramp_response(omega, zeta, -participation * rate, t_end)
+        };
+        for r in 0..n {
+            x_modal[r] += shape[r] * q;
+        }
+    }
+    let (a, b) = model.state_space();
+    let mut integrator = ExactIntegrator::new(a, b);
+    let mut state = DVector::zeros(2 * n);
+    let step = 1e-3;
+    for k in 0..200 {
+        let t = k as f64 * step;
+        integrator.advance(&mut state, step, rate * t, rate * (t + step));
+    }
+    let scale = x_modal.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    for r in 0..n {
+        let error = (state[r] - x_modal[r]).abs() / scale;
+        assert!(
+            error < 1e-9,
+            "body {r}: {} vs {}: {error:e}",
+            state[r],
+            x_modal[r]
+        );
+    }
+}
+
+/// q̈ + 2ζω q̇ + ω² q = c·t from rest, ζ > 1 (two real decay rates).
+fn overdamped_ramp_response(omega: f64, zeta: f64, c: f64, t: f64) -> f64 {
+    let slope = c / (omega * omega);
+    let offset = -2.0 * zeta * c / omega.powi(3);
+    let root = omega * (zeta * zeta - 1.0).sqrt();
+    let (r1, r2) = (-zeta * omega + root, -zeta * omega - root);
+    // q(0) = 0 and q̇(0) = 0: A + B = −offset, r1 A + r2 B = −slope.
+    let a = (-slope + offset * r2) / (r1 - r2);
+    let b = -offset - a;
+    // exp(r t) − 1 style cancellation is harmless at these magnitudes.
+    slope * t + offset + a * (r1 * t).exp() + b * (r2 * t).exp()
+}
+
+#[test]
+fn a_fixed_step_run_computes_one_discretisation() {
+    let (a, b) = SpineModel::paper().state_space();
+    let mut integrator = ExactIntegrator::new(a, b);
+    let mut state = DVector::zeros(50);
+    for _ in 0..100 {
+        integrator.advance(&mut state, 1e-3, 1.0, 1.0);
+    }
+    assert_eq!(integrator.cached_step_sizes(), 1);
+    integrator.advance(&mut state, 5e-4, 1.0, 1.0);
+    integrator.advance(&mut state, 1e-3, 1.0, 1.0);
+    assert_eq!(integrator.cached_step_sizes(), 2);
+}
