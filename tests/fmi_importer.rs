@@ -1,0 +1,213 @@
+//! The packaged FMU (target/fmu/SpineEjection.fmu) through a real importer, the `fmi` crate:
+//! it unzips the archive, reads modelDescription.xml with fmi-schema and loads the shared
+//! library from binaries/linux64. The FMU is built with `cargo run --release -p packaging` when
+//! it is absent or older than the sources.
+
+mod fmi_support;
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+use std::time::SystemTime;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::{FmiImport, FmiStatus};
+use fmi_support::{output_vrs, paper_pulse, vr};
+use spine_ejection::fmi2::interface::GUID;
+use spine_ejection::{Quantity, Simulation, Solver, SpineModel};
+
+const H: f64 = 1e-3;
+
+/// Newest modification time under `path`.
+fn newest(path: &Path) -> SystemTime {
+    let meta = std::fs::metadata(path).unwrap();
+    if meta.is_dir() {
+        std::fs::read_dir(path)
+            .unwrap()
+            .map(|e| newest(&e.unwrap().path()))
+            .max()
+            .unwrap_or(SystemTime::UNIX_EPOCH)
+    } else {
+        meta.modified().unwrap()
+    }
+}
+
+fn packaged_fmu() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map(|t| root.join(t))
+            .unwrap_or_else(|| root.join("target"));
+        let fmu = target.join("fmu").join("SpineEjection.fmu");
+        let sources = [
+            "src",
+            "build.rs",
+            "modelDescription.xml",
+            "Cargo.toml",
+            "packaging/src",
+        ]
+        .iter()
+        .map(|p| newest(&root.join(p)))
+        .max()
+        .unwrap();
+        let fresh = std::fs::metadata(&fmu)
+            .and_then(|m| m.modified())
+            .is_ok_and(|t| t >= sources);
+        if !fresh {
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let status = std::process::Command::new(cargo)
+                .args(["run", "--release", "-p", "packaging"])
+                .current_dir(root)
+                .status()
+                .expect("cannot run cargo");
+            assert!(status.success(), "packaging failed: {status}");
+        }
+        assert!(fmu.exists(), "{} was not written", fmu.display());
+        fmu
+    })
+}
+
+fn import() -> Fmi2Import {
+    fmi::import::from_path::<Fmi2Import>(packaged_fmu()).expect("the fmi crate imports the FMU")
+}
+
+type Instance = fmi::fmi2::instance::Instance<fmi::CS>;
+
+fn start(import: &Fmi2Import, name: &str) -> Instance {
+    let mut inst = import
+        .instantiate_cs(name, false, false)
+        .expect("instantiates");
+    inst.setup_experiment(None, 0.0, Some(0.5)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+/// The paper's pulse, sampled at each communication point and held over the step (the importer
+/// sets no input derivatives): the outputs after each step.
+fn run(inst: &mut Instance, first: usize, last: usize) -> Vec<Vec<f64>> {
+    let pulse = paper_pulse();
+    let input = vr("seat_acceleration");
+    let outputs = output_vrs();
+    let mut history = Vec::new();
+    for k in first..last {
+        let t = k as f64 * H;
+        inst.set_real(&[input], &[pulse.right_value(t)]).unwrap();
+        inst.do_step(t, H, true).unwrap();
+        let mut values = vec![0.0; outputs.len()];
+        inst.get_real(&outputs, &mut values).unwrap();
+        history.push(values);
+    }
+    history
+}
+
+/// The same held-input run on the core directly.
+fn core_held(steps: usize) -> Vec<Vec<f64>> {
+    let pulse = paper_pulse();
+    let mut sim = Simulation::new(SpineModel::paper(), Solver::Exact).unwrap();
+    let all = Quantity::all(true);
+    (0..steps)
+        .map(|k| {
+            let a = pulse.right_value(k as f64 * H);
+            sim.advance(H, a, a).unwrap();
+            let o = sim.outputs(a);
+            all.iter().map(|q| o.get(*q)).collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_packaged_fmu_reads_as_the_interface_built_into_it() {
+    let import = import();
+    let md = import.model_description();
+    assert_eq!(md.guid, GUID);
+    assert_eq!(md.model_name, "SpineEjection");
+    assert_eq!(
+        md.model_variables.variables.len(),
+        spine_ejection::fmi2::interface::VARIABLES.len()
+    );
+    let cs = md.co_simulation.as_ref().unwrap();
+    assert_eq!(cs.model_identifier, "SpineEjection");
+}
+
+#[test]
+fn paper_scenario_through_the_importer_equals_the_core() {
+    let import = import();
+    let mut inst = start(&import, "paper");
+    assert_eq!(inst.get_version(), "2.0");
+    assert_eq!(inst.get_types_platform(), "default");
+    let through_fmu = run(&mut inst, 0, 500);
+    let core = core_held(500);
+    let d = fmi_support::relative_difference(&through_fmu, &core);
+    assert!(d < 1e-9, "relative difference {d}");
+    inst.terminate().unwrap();
+}
+
+#[test]
+fn importer_state_save_restore_and_serialization_rerun_bit_for_bit() {
+    let import = import();
+    let mut inst = start(&import, "state");
+    run(&mut inst, 0, 100);
+    let state = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
+    let first = run(&mut inst, 100, 250);
+    inst.set_fmu_state(&state).ok().unwrap();
+    let second = run(&mut inst, 100, 250);
+    assert_eq!(first, second);
+    // The serialized bytes restore into a fresh instance.
+    let mut other = import.instantiate_cs("other", false, false).unwrap();
+    let restored = other.deserialize_fmu_state(&bytes).unwrap();
+    other.set_fmu_state(&restored).ok().unwrap();
+    let third = run(&mut other, 100, 250);
+    assert_eq!(first, third);
+    // Corrupted bytes are refused.
+    let mut corrupted = bytes.clone();
+    let i = corrupted.len() / 2;
+    corrupted[i] ^= 0xff;
+    assert!(other.deserialize_fmu_state(&corrupted).is_err());
+}
+
+#[test]
+fn two_importers_on_two_threads_match_one_alone() {
+    let alone = {
+        let import = import();
+        let mut inst = start(&import, "alone");
+        run(&mut inst, 0, 300)
+    };
+    let handles: Vec<_> = (0..2)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let import = import();
+                let mut inst = start(&import, &format!("thread{k}"));
+                run(&mut inst, 0, 300)
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), alone);
+    }
+}
+
+#[test]
+fn importer_sees_invalid_parameters_fail_initialization() {
+    let import = import();
+    let mut inst = import.instantiate_cs("bad", false, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.set_real(&[vr("T4.m")], &[-1.0]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    assert!(inst.exit_initialization_mode().is_err());
+    inst.reset().unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    // A non-finite input fails the step; reset makes the instance usable again.
+    inst.set_real(&[vr("seat_acceleration")], &[f64::NAN])
+        .unwrap();
+    assert!(inst.do_step(0.0, H, true).is_err());
+    inst.reset().unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    assert_eq!(run(&mut inst, 0, 50), core_held(50));
+}
