@@ -41,7 +41,7 @@ fn interface_guid(text: &str) -> Result<String, String> {
         .ok_or("no <ModelVariables> element")?;
     let end_tag = "</ModelStructure>";
     let end = text.rfind(end_tag).ok_or("no </ModelStructure> end tag")? + end_tag.len();
-    let h = format!("{:032x}", fnv1a_128(text[start..end].as_bytes()));
+    let h = format!("{:032x}", fnv1a_128(&text.as_bytes()[start..end]));
     Ok(format!(
         "{{{}-{}-{}-{}-{}}}",
         &h[..8],

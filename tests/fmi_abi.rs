@@ -85,7 +85,7 @@ fn variable_communication_steps_follow_the_same_solution() {
     run_scenario(&even, 0.001, 0.1, true);
     let a = fmu.get_reals(&output_vrs());
     let b = even.get_reals(&output_vrs());
-    let d = relative_difference(&[a], &[b.clone()]);
+    let d = relative_difference(&[a], std::slice::from_ref(&b));
     assert!(d < 1e-9, "{d}");
 }
 
@@ -214,7 +214,8 @@ fn resource_locations_are_accepted_as_fmi_uris_come() {
 
 #[test]
 fn invalid_parameters_fail_initialization_naming_the_variable() {
-    let cases: Vec<(&str, Box<dyn Fn(&Fmu)>)> = vec![
+    type Edit = Box<dyn Fn(&Fmu)>;
+    let cases: Vec<(&str, Edit)> = vec![
         (
             "T4.m",
             Box::new(|f| assert_eq!(f.set_real("T4.m", -1.0), fmi2OK)),
