@@ -89,7 +89,7 @@ pub fn solve_z(c: f64) -> Result<f64, Error> {
         let residual = z_minus_log1p(z) - c;
         let step = residual * (1.0 + z) / z;
         let next = z - step;
-        if !(next > 0.0) || next >= z {
+        if !next.is_finite() || next <= 0.0 || next >= z {
             return Ok(z);
         }
         z = next;

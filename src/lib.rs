@@ -6,6 +6,7 @@
 
 pub mod dri;
 pub mod ejection;
+pub mod filter;
 pub mod fmi2;
 pub mod lti;
 pub mod model;

@@ -177,11 +177,10 @@ impl SpineModel {
 
     /// Relative accelerations ẍ = −M⁻¹(K x + C ẋ) − u.
     pub fn acceleration(&self, x: &[f64], v: &[f64], u: f64, out: &mut [f64]) {
-        let mut damping_force = vec![0.0; self.dof()];
         self.stiffness.mul_vec(x, out);
-        self.damping.mul_vec(v, &mut damping_force);
-        for ((a, c), m) in out.iter_mut().zip(&damping_force).zip(&self.mass) {
-            *a = -(*a + c) / m - u;
+        self.damping.mul_vec_add(v, out);
+        for (a, m) in out.iter_mut().zip(&self.mass) {
+            *a = -*a / m - u;
         }
     }
 

@@ -121,8 +121,8 @@ impl NewmarkIntegrator {
             let a1 =
                 (next_x[i] - x[i]) / (beta * h * h) - v[i] / (beta * h) - (0.5 / beta - 1.0) * a0;
             v[i] += h * ((1.0 - gamma) * a0 + gamma * a1);
-            x[i] = next_x[i];
         }
+        x.copy_from_slice(&next_x);
         self.rhs = next_x;
     }
 }

@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use crate::Error;
+use crate::filter::{ChannelFrequencyClass, cfc_filter};
 use crate::model::STANDARD_GRAVITY;
 
 /// Unit of the acceleration column of a pulse file.
@@ -100,6 +101,27 @@ impl Pulse {
         }
         Pulse::table(time, acceleration)
             .map_err(|e| Error::InvalidPulse(format!("{}: {e}", path.display())))
+    }
+
+    /// The pulse filtered with an SAE J211 CFC filter; a table must be uniformly sampled.
+    pub fn filtered(&self, cfc: ChannelFrequencyClass) -> Result<Pulse, Error> {
+        let Pulse::Table { time, acceleration } = self else {
+            return Err(Error::InvalidPulse(
+                "only a measured (tabulated) pulse can be filtered".into(),
+            ));
+        };
+        let step = (time[time.len() - 1] - time[0]) / (time.len() - 1) as f64;
+        if let Some(i) =
+            (1..time.len()).find(|&i| ((time[i] - time[i - 1]) - step).abs() > 1e-6 * step)
+        {
+            return Err(Error::InvalidPulse(format!(
+                "CFC filtering needs uniform sampling: interval {} s before sample {} differs from the mean {step} s",
+                time[i] - time[i - 1],
+                i + 1
+            )));
+        }
+        let acceleration = cfc_filter(acceleration, step, cfc)?;
+        Pulse::table(time.clone(), acceleration)
     }
 
     /// Times where a(t) has a kink or a jump: the integrator steps to them.

@@ -50,6 +50,12 @@ impl SymmetricTridiagonal {
 
     /// y = A x
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        self.mul_vec_add(x, y);
+    }
+
+    /// y += A x
+    pub fn mul_vec_add(&self, x: &[f64], y: &mut [f64]) {
         let n = self.dim();
         for i in 0..n {
             let mut sum = self.diagonal[i] * x[i];
@@ -59,7 +65,7 @@ impl SymmetricTridiagonal {
             if i + 1 < n {
                 sum += self.off_diagonal[i] * x[i + 1];
             }
-            y[i] = sum;
+            y[i] += sum;
         }
     }
 
@@ -110,8 +116,8 @@ impl TridiagonalFactor {
         for i in 1..n {
             b[i] -= self.multipliers[i - 1] * b[i - 1];
         }
-        for i in 0..n {
-            b[i] /= self.pivots[i];
+        for (value, pivot) in b.iter_mut().zip(&self.pivots) {
+            *value /= pivot;
         }
         for i in (0..n - 1).rev() {
             b[i] -= self.multipliers[i] * b[i + 1];

@@ -75,7 +75,7 @@ fn seat_force_equals_the_rate_of_change_of_momentum() {
         sim.advance(h, pulse.right_value(t), pulse.left_value(t + h))
             .unwrap();
         let step_index = (t / h).round() as usize;
-        if step_index > 0 && step_index % 10_000 == 0 && (t - 0.25).abs() > 2.0 * h {
+        if step_index > 0 && step_index.is_multiple_of(10_000) && (t - 0.25).abs() > 2.0 * h {
             let next_v = &sim.state().v;
             let momentum_rate: f64 = (0..25)
                 .map(|i| masses[i] * ((next_v[i] - previous_v[i]) / (2.0 * h) + a_here))
@@ -107,8 +107,7 @@ fn first_mode_and_damping_agree_with_the_state_space_eigenvalues() {
         .map(|l| (l.norm() / std::f64::consts::TAU, -l.re / l.norm()))
         .collect();
     oscillatory.sort_by(|p, q| p.0.total_cmp(&q.0));
-    for mode in 0..2 {
-        let (f, zeta) = oscillatory[mode];
+    for (mode, &(f, zeta)) in oscillatory.iter().enumerate().take(2) {
         assert!(
             (modes.frequencies_hz[mode] - f).abs() / f < 1e-8,
             "mode {mode}: {f} Hz"

@@ -98,7 +98,7 @@ fn free_vibration(model: &SpineModel, parameters: NewmarkParameters) -> (f64, f6
     let mut max_drift: f64 = 0.0;
     let mut max_kinetic_share: f64 = 0.0;
     for _ in 0..20_000 {
-        integrator.advance(&model, &mut x, &mut v, 5e-5, 0.0, 0.0);
+        integrator.advance(model, &mut x, &mut v, 5e-5, 0.0, 0.0);
         let e = energy(&x, &v);
         max_drift = max_drift.max((e - initial).abs() / initial);
         let kinetic: f64 = v

@@ -87,8 +87,11 @@ pub struct PulseArgs {
     /// Unit of the acceleration column of --pulse
     #[arg(long, value_name = "UNIT", value_enum, default_value_t = PulseUnit::MetresPerSecondSquared, requires = "pulse")]
     pub pulse_unit: PulseUnit,
-    // Room for issue 4: `--filter-cfc 60|180|600|1000` (SAE J211 phaseless filter of --pulse),
-    // once the core has `spine_ejection::filter`.
+    /// Filter --pulse with the SAE J211 phaseless channel frequency class filter (60, 180, 600
+    /// or 1000) before use, as test engineers do before computing DRI; the pulse must be
+    /// uniformly sampled
+    #[arg(long, value_name = "CFC", requires = "pulse")]
+    pub filter_cfc: Option<u32>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -1,6 +1,7 @@
 //! From command-line options to a model, a pulse and a run, and the run itself.
 
 use spine_ejection::ejection::{EJECTED_MASS, Ejection};
+use spine_ejection::filter::ChannelFrequencyClass;
 use spine_ejection::model::STANDARD_GRAVITY;
 use spine_ejection::newmark::NewmarkParameters;
 use spine_ejection::pulse::AccelerationUnit;
@@ -74,7 +75,14 @@ fn build_pulse(args: &PulseArgs, description: &mut Vec<(String, String)>) -> Cli
             PulseUnit::StandardGravity => AccelerationUnit::StandardGravity,
             PulseUnit::MetresPerSecondSquared => AccelerationUnit::MetresPerSecondSquared,
         };
-        let pulse = Pulse::from_csv(path, unit)?;
+        let mut pulse = Pulse::from_csv(path, unit)?;
+        if let Some(cfc) = args.filter_cfc {
+            pulse = pulse.filtered(ChannelFrequencyClass::from_number(cfc)?)?;
+            description.push((
+                "filter".into(),
+                format!("SAE J211 CFC {cfc}, forward and backward (no phase shift)"),
+            ));
+        }
         let (peak, at) = peak_of_pulse(&pulse);
         description.push((
             "pulse".into(),
