@@ -3,7 +3,7 @@
 //! The built-in subject is the paper's (Tables I and II). Another subject can be loaded from a
 //! JSON or TOML file whose masses and stiffnesses are keyed by anatomical level name.
 
-use std::collections::BTreeMap;
+use indexmap::IndexMap;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -57,7 +57,8 @@ pub struct Subject {
     pub beta: f64,
 }
 
-/// The file form of a subject: levels by name, so a file reads like the paper's tables.
+/// The file form of a subject: levels by name, top to bottom, so a file reads like the paper's
+/// tables.
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SubjectFile {
@@ -66,9 +67,9 @@ struct SubjectFile {
     /// s
     beta: f64,
     /// kg, by body name
-    masses: BTreeMap<String, f64>,
+    masses: IndexMap<String, f64>,
     /// N/m, by disc name
-    stiffnesses: BTreeMap<String, f64>,
+    stiffnesses: IndexMap<String, f64>,
 }
 
 impl Default for Subject {
@@ -179,7 +180,7 @@ impl Subject {
 fn by_level<const N: usize>(
     field: &str,
     names: &[&str; N],
-    table: &BTreeMap<String, f64>,
+    table: &IndexMap<String, f64>,
 ) -> Result<[f64; N], Error> {
     if let Some(unknown) = table.keys().find(|k| !names.contains(&k.as_str())) {
         return Err(Error::InvalidSubject(format!(
