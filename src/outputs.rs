@@ -115,9 +115,66 @@ impl Outputs {
         dri_deflection: f64,
         dri_max: f64,
     ) -> Outputs {
+        Self::evaluate_with_gravity(
+            model,
+            x,
+            v,
+            a,
+            model.options().gravity,
+            dri_deflection,
+            dri_max,
+        )
+    }
+
+    /// The linear part of the outputs: every output except `DRI_max` is affine in
+    /// (x, ẋ, a, δ), the gravity terms being the only offset, so this is [`Outputs::evaluate`]
+    /// with gravity removed (and `dri_max` 0). It gives exact Jacobian–vector products:
+    /// the change of the outputs for a change (dx, dv, da, dδ) of the state and input.
+    pub fn linear_part(
+        model: &SpineModel,
+        dx: &[f64],
+        dv: &[f64],
+        da: f64,
+        d_dri_deflection: f64,
+    ) -> Outputs {
+        Self::evaluate_with_gravity(model, dx, dv, da, 0.0, d_dri_deflection, 0.0)
+    }
+
+    /// The exact time derivatives of the outputs at state (x, ẋ), seat acceleration `a`
+    /// changing at `a_rate`, DRI state `dri` = (δ, δ̇) and running maximum `dri_max`: the
+    /// linear part applied to (ẋ, ẍ, ȧ, δ̇). The rate of `DRI_max` is that of DRI while DRI is
+    /// at its maximum and rising, else 0 (the right derivative).
+    pub fn rates(
+        model: &SpineModel,
+        x: &[f64],
+        v: &[f64],
+        a: f64,
+        a_rate: f64,
+        dri: [f64; 2],
+        dri_max: f64,
+    ) -> Outputs {
+        let mut acceleration = vec![0.0; model.dof()];
+        model.acceleration(x, v, a + model.options().gravity, &mut acceleration);
+        let mut rates = Self::linear_part(model, v, &acceleration, a_rate, dri[1]);
+        rates.dri_max = if dri_of(dri[0]) >= dri_max && dri[1] > 0.0 {
+            rates.dri
+        } else {
+            0.0
+        };
+        rates
+    }
+
+    fn evaluate_with_gravity(
+        model: &SpineModel,
+        x: &[f64],
+        v: &[f64],
+        a: f64,
+        g: f64,
+        dri_deflection: f64,
+        dri_max: f64,
+    ) -> Outputs {
         let subject = model.subject();
         let n = model.dof();
-        let g = model.options().gravity;
         let mut relative_acceleration = vec![0.0; n];
         model.acceleration(x, v, a + g, &mut relative_acceleration);
         // Displacement and velocity relative to the seat of body i (the pelvis is 0 when rigid).
@@ -182,6 +239,96 @@ impl Outputs {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::{Cushion, ModelOptions, STANDARD_GRAVITY};
+    use crate::simulation::{Simulation, Solver};
+    use crate::subject::Subject;
+
+    fn as_vec(o: &Outputs) -> Vec<f64> {
+        Quantity::all(true).iter().map(|q| o.get(*q)).collect()
+    }
+
+    fn models() -> Vec<SpineModel> {
+        let cushioned = ModelOptions {
+            cushion: Some(Cushion::VAN_TOEN_MEAN),
+            gravity: STANDARD_GRAVITY,
+        };
+        vec![
+            SpineModel::paper(),
+            SpineModel::new(Subject::paper(), cushioned).unwrap(),
+        ]
+    }
+
+    /// A state mid-pulse: 60 ms into a 20 g/0.1 s ramp.
+    fn mid_pulse(model: &SpineModel) -> Simulation {
+        let mut sim = Simulation::new(model.clone(), Solver::Exact).unwrap();
+        for k in 0..60 {
+            sim.advance(
+                1e-3,
+                2000.0 * k as f64 * 1e-3,
+                2000.0 * (k + 1) as f64 * 1e-3,
+            )
+            .unwrap();
+        }
+        sim
+    }
+
+    #[test]
+    fn linear_part_is_the_outputs_without_their_offset() {
+        for model in models() {
+            let sim = mid_pulse(&model);
+            let s = sim.state();
+            let a = 120.0;
+            let full = Outputs::evaluate(&model, &s.x, &s.v, a, s.dri[0], 0.0);
+            let zero = vec![0.0; model.dof()];
+            let offset = Outputs::evaluate(&model, &zero, &zero, 0.0, 0.0, 0.0);
+            let linear = Outputs::linear_part(&model, &s.x, &s.v, a, s.dri[0]);
+            let (full, offset, linear) = (as_vec(&full), as_vec(&offset), as_vec(&linear));
+            for k in 0..full.len() {
+                if Quantity::all(true)[k] == Quantity::DriMax {
+                    continue;
+                }
+                let scale = full[k].abs().max(offset[k].abs()).max(1e-9);
+                assert!(
+                    (full[k] - offset[k] - linear[k]).abs() <= 1e-12 * scale,
+                    "{}: {} vs {}",
+                    Quantity::all(true)[k].name(),
+                    full[k] - offset[k],
+                    linear[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn rates_are_the_time_derivatives_of_the_outputs() {
+        for model in models() {
+            let sim = mid_pulse(&model);
+            let (a0, slope) = (120.0, 2000.0);
+            let s = sim.state().clone();
+            let exact = Outputs::rates(&model, &s.x, &s.v, a0, slope, s.dri, s.dri_max);
+            // Second-order one-sided difference along the exact solution.
+            let h = 2e-6;
+            let at = |k: f64| {
+                let mut sim = sim.clone();
+                if k > 0.0 {
+                    sim.advance(k * h, a0, a0 + slope * k * h).unwrap();
+                }
+                as_vec(&sim.outputs(a0 + slope * k * h))
+            };
+            let (y0, y1, y2) = (at(0.0), at(1.0), at(2.0));
+            let exact = as_vec(&exact);
+            for (k, q) in Quantity::all(true).iter().enumerate() {
+                let fd = (-3.0 * y0[k] + 4.0 * y1[k] - y2[k]) / (2.0 * h);
+                let scale = exact[k].abs().max(1e-6);
+                assert!(
+                    (fd - exact[k]).abs() <= 1e-5 * scale,
+                    "{}: finite difference {fd} vs exact {}",
+                    q.name(),
+                    exact[k]
+                );
+            }
+        }
+    }
 
     #[test]
     fn names_parse_back_to_their_quantity() {
