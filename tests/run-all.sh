@@ -4,8 +4,8 @@
 # Installs what the tests need when it is missing (on a Debian machine as root: libclang-dev for
 # bindgen, used by the `fmi` importer dev-dependency; the Python packages of
 # tests/python/requirements.txt), then runs, stopping at the first failure:
-#   cargo fmt --check, cargo clippy -D warnings, the packaging of the FMU, cargo test,
-#   and the FMPy tests of the packaged FMU (pytest).
+#   cargo fmt --check, cargo clippy -D warnings, the packaging of the FMU, cargo test, the FMI
+#   ABI tests again under valgrind's leak checker, and the FMPy tests of the packaged FMU (pytest).
 # It never reads standard input.
 set -euo pipefail
 exec </dev/null
@@ -23,6 +23,18 @@ if ! dpkg-query -W -f='${Status}' libclang-dev 2>/dev/null | grep -q 'install ok
     else
         echo "warning: libclang-dev is missing and this is not root on Debian; install it" \
              "(or set LIBCLANG_PATH) if the build of the fmi dev-dependency fails" >&2
+    fi
+fi
+
+if ! command -v valgrind >/dev/null; then
+    step "installing valgrind (leak check of the FMI layer)"
+    if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -q
+        apt-get install -y -q valgrind
+    else
+        echo "error: valgrind is missing; install it" >&2
+        exit 1
     fi
 fi
 
@@ -50,6 +62,10 @@ export SPINE_FMU
 
 step "cargo test --release --workspace"
 cargo test --release --workspace
+
+step "FMI ABI tests under valgrind: no leak, no invalid access across instantiate/free, states, reset"
+CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUNNER="valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=99" \
+    cargo test --release --test fmi_abi -- --test-threads=1
 
 step "python3 -m pytest -q tests/python (FMU: $SPINE_FMU)"
 python3 -m pytest -q tests/python
