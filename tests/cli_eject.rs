@@ -1,7 +1,10 @@
 //! The `eject` command, run as a user runs it: its table and its CSV against the library.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod cli_support;
+
+use cli_support::{scratch, stdout_of};
+
+use std::path::Path;
 
 use spine_ejection::model::STANDARD_GRAVITY;
 use spine_ejection::pulse::AccelerationUnit;
@@ -9,29 +12,6 @@ use spine_ejection::subject::{BODY_NAMES, DISC_NAMES};
 use spine_ejection::{
     Cushion, History, ModelOptions, Pulse, Quantity, Solver, SpineModel, Subject, simulate,
 };
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_eject");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
 
 fn default_history() -> History {
     simulate(
@@ -177,7 +157,7 @@ fn assert_csv_matches(path: &Path, history: &History, cushion: bool) {
 
 #[test]
 fn csv_of_the_default_scenario_is_the_library_history() {
-    let path = scratch("default.csv");
+    let path = scratch("cli_eject", "default.csv");
     let text = stdout_of(&["eject", "--csv", path.to_str().unwrap()]);
     assert!(text.contains("history written to"));
     let (header, _) = read_csv(&path);
@@ -202,7 +182,7 @@ fn csv_of_the_default_scenario_is_the_library_history() {
 #[test]
 fn options_reach_the_model_pulse_and_solver() {
     // Ramp from H and t_c, Newmark with its own internal step, another output step.
-    let path = scratch("newmark.csv");
+    let path = scratch("cli_eject", "newmark.csv");
     stdout_of(&[
         "eject",
         "--tail-height",
@@ -231,7 +211,7 @@ fn options_reach_the_model_pulse_and_solver() {
     assert_csv_matches(&path, &history, false);
 
     // t_c from the tail distance and the speed.
-    let path = scratch("distance.csv");
+    let path = scratch("cli_eject", "distance.csv");
     stdout_of(&[
         "eject",
         "--tail-distance",
@@ -259,7 +239,7 @@ fn options_reach_the_model_pulse_and_solver() {
     assert_csv_matches(&path, &history, false);
 
     // Cushion and gravity: a 26th moving body and a `cushion.compression` column.
-    let path = scratch("cushion.csv");
+    let path = scratch("cli_eject", "cushion.csv");
     stdout_of(&[
         "eject",
         "--cushion-k",
@@ -295,7 +275,7 @@ fn options_reach_the_model_pulse_and_solver() {
 
 #[test]
 fn pulse_and_subject_files_are_used() {
-    let pulse_path = scratch("pulse_g.csv");
+    let pulse_path = scratch("cli_eject", "pulse_g.csv");
     std::fs::write(
         &pulse_path,
         "time,acceleration\n0,0\n0.05,10\n0.1,15\n0.15,0\n",
@@ -305,10 +285,10 @@ fn pulse_and_subject_files_are_used() {
     let template = stdout_of(&["subject"]);
     let heavier = template.replace("Head = 4.5", "Head = 5.5");
     assert_ne!(heavier, template, "the template holds `Head = 4.5`");
-    let subject_path = scratch("heavy_head.toml");
+    let subject_path = scratch("cli_eject", "heavy_head.toml");
     std::fs::write(&subject_path, &heavier).unwrap();
 
-    let path = scratch("pulse.csv");
+    let path = scratch("cli_eject", "pulse.csv");
     let text = stdout_of(&[
         "eject",
         "--pulse",
@@ -330,4 +310,43 @@ fn pulse_and_subject_files_are_used() {
     // Default stop time: 0.5 s (the pulse is shorter than a quarter of it).
     let history = simulate(model, Solver::Exact, &pulse, 0.5, 0.0005).unwrap();
     assert_csv_matches(&path, &history, false);
+}
+
+#[test]
+fn a_measured_pulse_is_filtered_before_use() {
+    // The paper's ramp sampled at 10 kHz with 400 Hz vibration on top, in g.
+    let pulse_path = scratch("cli_eject", "noisy_pulse_g.csv");
+    let mut text = String::from("time,acceleration_g\n");
+    for k in 0..=3000 {
+        let t = k as f64 * 1e-4;
+        let ramp = if t <= 0.25 { 78.3 * t } else { 0.0 };
+        let noise = 1.5 * (std::f64::consts::TAU * 400.0 * t).sin();
+        text.push_str(&format!("{t},{}\n", ramp + noise));
+    }
+    std::fs::write(&pulse_path, text).unwrap();
+    let path = scratch("cli_eject", "filtered.csv");
+    let report = stdout_of(&[
+        "eject",
+        "--pulse",
+        pulse_path.to_str().unwrap(),
+        "--pulse-unit",
+        "g",
+        "--filter-cfc",
+        "60",
+        "--step",
+        "0.0001",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert!(report.contains("CFC 60"), "{report}");
+    let pulse = Pulse::from_csv(&pulse_path, AccelerationUnit::StandardGravity)
+        .unwrap()
+        .filtered(spine_ejection::filter::ChannelFrequencyClass::Cfc60)
+        .unwrap();
+    let history = simulate(SpineModel::paper(), Solver::Exact, &pulse, 0.6, 1e-4).unwrap();
+    assert_csv_matches(&path, &history, false);
+    // The filter took the vibration out: mid-ramp the input is the clean ramp within 0.1 g.
+    let (_, rows) = read_csv(&path);
+    let mid_ramp = rows[1000][1] / STANDARD_GRAVITY;
+    assert!((mid_ramp - 7.83).abs() < 0.1, "{mid_ramp} g at 0.1 s");
 }

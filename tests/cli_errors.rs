@@ -1,20 +1,12 @@
 //! User errors end in a clear message on stderr and a non-zero exit status, never a panic.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod cli_support;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_errors");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use cli_support::{run, scratch, stdout_of};
 
 /// Runs the binary, expects failure, returns stderr.
 fn fails(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
+    let out = run(args);
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
         !out.status.success(),
@@ -40,14 +32,14 @@ fn assert_mentions(stderr: &str, words: &[&str]) {
 
 #[test]
 fn missing_pulse_file() {
-    let path = scratch("no_such_pulse.csv");
+    let path = scratch("cli_errors", "no_such_pulse.csv");
     let stderr = fails(&["eject", "--pulse", path.to_str().unwrap()]);
     assert_mentions(&stderr, &["error:", "pulse file", "no_such_pulse.csv"]);
 }
 
 #[test]
 fn malformed_pulse_file() {
-    let path = scratch("bad_pulse.csv");
+    let path = scratch("cli_errors", "bad_pulse.csv");
     std::fs::write(&path, "time,acceleration\n0,0\n0.1,ten\n").unwrap();
     let stderr = fails(&["eject", "--pulse", path.to_str().unwrap()]);
     assert_mentions(&stderr, &["error:", "line 3", "ten"]);
@@ -58,18 +50,14 @@ fn malformed_pulse_file() {
 
 #[test]
 fn malformed_subject_files() {
-    let path = scratch("broken.toml");
+    let path = scratch("cli_errors", "broken.toml");
     std::fs::write(&path, "alpha = [not toml").unwrap();
     let stderr = fails(&["eject", "--subject", path.to_str().unwrap()]);
     assert_mentions(&stderr, &["error:", "TOML"]);
 
     // A valid file except for one negative mass: the message names the field.
-    let template = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
-        .arg("subject")
-        .output()
-        .unwrap();
-    let template = String::from_utf8(template.stdout).unwrap();
-    let path = scratch("negative_mass.toml");
+    let template = stdout_of(&["subject"]);
+    let path = scratch("cli_errors", "negative_mass.toml");
     std::fs::write(&path, template.replace("T7 = ", "T7 = -")).unwrap();
     let stderr = fails(&["eject", "--subject", path.to_str().unwrap()]);
     assert_mentions(&stderr, &["error:", "masses.T7"]);
@@ -79,7 +67,7 @@ fn malformed_subject_files() {
     let stderr = fails(&[
         "eject",
         "--subject",
-        scratch("absent.json").to_str().unwrap(),
+        scratch("cli_errors", "absent.json").to_str().unwrap(),
     ]);
     assert_mentions(&stderr, &["error:", "absent.json"]);
 }
@@ -135,12 +123,25 @@ fn unknown_or_conflicting_options() {
 #[test]
 fn unwritable_outputs() {
     // A directory where the CSV file should be, a file where the plot directory should be.
-    let dir = scratch("a_directory");
+    let dir = scratch("cli_errors", "a_directory");
     std::fs::create_dir_all(&dir).unwrap();
     let stderr = fails(&["eject", "--step", "0.01", "--csv", dir.to_str().unwrap()]);
     assert_mentions(&stderr, &["error:", "a_directory"]);
-    let file = scratch("a_file");
+    let file = scratch("cli_errors", "a_file");
     std::fs::write(&file, "x").unwrap();
     let stderr = fails(&["plots", file.to_str().unwrap(), "--step", "0.01"]);
     assert_mentions(&stderr, &["error:", "a_file"]);
+}
+
+#[test]
+fn filter_needs_a_valid_class_and_a_uniform_pulse_file() {
+    let path = scratch("cli_errors", "uneven_pulse.csv");
+    std::fs::write(&path, "time,acceleration\n0,0\n0.0001,1\n0.0003,2\n").unwrap();
+    let file = path.to_str().unwrap();
+    let stderr = fails(&["eject", "--pulse", file, "--filter-cfc", "100"]);
+    assert_mentions(&stderr, &["error:", "60, 180, 600 or 1000"]);
+    let stderr = fails(&["eject", "--pulse", file, "--filter-cfc", "60"]);
+    assert_mentions(&stderr, &["error:", "uniform sampling"]);
+    let stderr = fails(&["eject", "--filter-cfc", "60"]);
+    assert_mentions(&stderr, &["--pulse"]);
 }

@@ -1,30 +1,14 @@
 //! `critical-time`, `modes`, `subject` and `plots`, run through the binary.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod cli_support;
+
+use cli_support::{scratch, stdout_of};
+
+use std::path::Path;
 
 use spine_ejection::ejection::{self, Ejection};
 use spine_ejection::subject::{BODY_NAMES, DISC_NAMES};
 use spine_ejection::{SpineModel, Subject};
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_spine-ejection"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        out.status.success(),
-        "{args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_subcommands");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
 
 /// Rows of a table whose first cell is a number: (first cell, the other cells).
 fn numeric_rows(text: &str) -> Vec<(f64, Vec<f64>)> {
@@ -234,7 +218,7 @@ fn check_entities(text: &str, file: &Path) {
 
 #[test]
 fn plots_writes_well_formed_figures() {
-    let dir = scratch("figures");
+    let dir = scratch("cli_subcommands", "figures");
     let _ = std::fs::remove_dir_all(&dir);
     let text = stdout_of(&["plots", dir.to_str().unwrap()]);
     let expected: [(&str, &[&str]); 5] = [
@@ -295,7 +279,7 @@ fn plots_writes_well_formed_figures() {
 
 #[test]
 fn eject_plots_writes_the_run_figures() {
-    let dir = scratch("run_figures");
+    let dir = scratch("cli_subcommands", "run_figures");
     let _ = std::fs::remove_dir_all(&dir);
     stdout_of(&["eject", "--step", "0.001", "--plots", dir.to_str().unwrap()]);
     for name in [
