@@ -6,7 +6,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SpineEjection"
-  guid="{45dac24b-fbb5-99ea-eac2-2571c7a35e1e}"
+  guid="{66a5c2b5-090e-ca3e-aa50-1bd429fb6aed}"
   description="Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan and Shankar): head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat acceleration"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -18,13 +18,22 @@
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="1"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
+  <ModelExchange
+    modelIdentifier="SpineEjection"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -55,6 +64,9 @@
       <BaseUnit kg="1" s="-1"/>
       <DisplayUnit name="kN.s/m" factor="0.001"/>
     </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
@@ -68,6 +80,9 @@
     </SimpleType>
     <SimpleType name="Damping">
       <Real quantity="TranslationalDampingConstant" unit="N.s/m" displayUnit="kN.s/m"/>
+    </SimpleType>
+    <SimpleType name="Displacement">
+      <Real quantity="Length" unit="m" displayUnit="mm" nominal="0.01"/>
     </SimpleType>
     <SimpleType name="Force">
       <Real quantity="Force" unit="N" displayUnit="kN"/>
@@ -89,6 +104,9 @@
     </SimpleType>
     <SimpleType name="StiffnessDampingCoefficient">
       <Real quantity="Time" unit="s" displayUnit="ms"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s" nominal="0.1"/>
     </SimpleType>
     <SimpleType name="Time">
       <Real quantity="Time" unit="s" displayUnit="ms"/>
@@ -423,7 +441,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="DRI_max" valueReference="80" description="Running maximum of DRI since the start; ejection-seat standards set DRI &lt;= 18" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="DRI_max" valueReference="80" description="Running maximum of DRI since the start; ejection-seat standards set DRI &lt;= 18. Co-Simulation: the exact continuous-time maximum, found inside every step. Model Exchange: the largest of the current DRI and the maxima, over every accepted integrator step (fmi2CompletedIntegratorStep, event mode), of the cubic Hermite interpolant of the DRI states between the step's ends, so as accurate as the importer's solver" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 82 -->
@@ -674,6 +692,438 @@
     <ScalarVariable name="gravity" valueReference="142" description="Gravity along the spine (m/s2), &gt;= 0: 0 as in the paper, 9.80665 for a pilot seated in 1 g; the model starts from the static equilibrium under it" causality="parameter" variability="fixed">
       <Real declaredType="Acceleration" unit="m/s2" start="0.0"/>
     </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="Head.x" valueReference="143" description="Displacement of Head relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="C1.x" valueReference="144" description="Displacement of C1 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="C2.x" valueReference="145" description="Displacement of C2 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="C3.x" valueReference="146" description="Displacement of C3 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="C4.x" valueReference="147" description="Displacement of C4 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="C5.x" valueReference="148" description="Displacement of C5 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="C6.x" valueReference="149" description="Displacement of C6 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="C7.x" valueReference="150" description="Displacement of C7 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="T1.x" valueReference="151" description="Displacement of T1 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="T2.x" valueReference="152" description="Displacement of T2 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="T3.x" valueReference="153" description="Displacement of T3 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="T4.x" valueReference="154" description="Displacement of T4 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="T5.x" valueReference="155" description="Displacement of T5 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="T6.x" valueReference="156" description="Displacement of T6 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="T7.x" valueReference="157" description="Displacement of T7 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="T8.x" valueReference="158" description="Displacement of T8 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="T9.x" valueReference="159" description="Displacement of T9 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="T10.x" valueReference="160" description="Displacement of T10 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="T11.x" valueReference="161" description="Displacement of T11 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="T12.x" valueReference="162" description="Displacement of T12 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="L1.x" valueReference="163" description="Displacement of L1 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="L2.x" valueReference="164" description="Displacement of L2 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="L3.x" valueReference="165" description="Displacement of L3 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="L4.x" valueReference="166" description="Displacement of L4 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="L5.x" valueReference="167" description="Displacement of L5 relative to the seat, positive up (m); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="Pelvis.x" valueReference="168" description="Displacement of Pelvis relative to the seat, positive up (m); continuous state. With the rigid seat (cushion = false) the pelvis is strapped to the seat and this state is identically 0 (its derivative is 0 and a value set for it is ignored); it moves with cushion = true." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="Head.v" valueReference="169" description="Velocity of Head relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="C1.v" valueReference="170" description="Velocity of C1 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="C2.v" valueReference="171" description="Velocity of C2 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="C3.v" valueReference="172" description="Velocity of C3 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="C4.v" valueReference="173" description="Velocity of C4 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="C5.v" valueReference="174" description="Velocity of C5 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="C6.v" valueReference="175" description="Velocity of C6 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="C7.v" valueReference="176" description="Velocity of C7 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="T1.v" valueReference="177" description="Velocity of T1 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="T2.v" valueReference="178" description="Velocity of T2 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="T3.v" valueReference="179" description="Velocity of T3 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="T4.v" valueReference="180" description="Velocity of T4 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="T5.v" valueReference="181" description="Velocity of T5 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="T6.v" valueReference="182" description="Velocity of T6 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="T7.v" valueReference="183" description="Velocity of T7 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="T8.v" valueReference="184" description="Velocity of T8 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="T9.v" valueReference="185" description="Velocity of T9 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="T10.v" valueReference="186" description="Velocity of T10 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="T11.v" valueReference="187" description="Velocity of T11 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="T12.v" valueReference="188" description="Velocity of T12 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="L1.v" valueReference="189" description="Velocity of L1 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="L2.v" valueReference="190" description="Velocity of L2 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="L3.v" valueReference="191" description="Velocity of L3 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="L4.v" valueReference="192" description="Velocity of L4 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="L5.v" valueReference="193" description="Velocity of L5 relative to the seat, positive up (m/s); continuous state." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="Pelvis.v" valueReference="194" description="Velocity of Pelvis relative to the seat, positive up (m/s); continuous state. Identically 0 with the rigid seat (cushion = false); it moves with cushion = true." causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="DRI.x" valueReference="195" description="Deflection delta of the DRI model (m), positive in compression; continuous state; DRI = omega_n^2*delta/g" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Displacement" unit="m"/>
+    </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="DRI.v" valueReference="196" description="Deflection rate of the DRI model (m/s); continuous state" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="der(Head.x)" valueReference="197" description="Time derivative of Head.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="144"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="der(C1.x)" valueReference="198" description="Time derivative of C1.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="145"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="der(C2.x)" valueReference="199" description="Time derivative of C2.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="146"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="der(C3.x)" valueReference="200" description="Time derivative of C3.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="147"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="der(C4.x)" valueReference="201" description="Time derivative of C4.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="148"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="der(C5.x)" valueReference="202" description="Time derivative of C5.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="149"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="der(C6.x)" valueReference="203" description="Time derivative of C6.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="150"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="der(C7.x)" valueReference="204" description="Time derivative of C7.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="151"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="der(T1.x)" valueReference="205" description="Time derivative of T1.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="152"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="der(T2.x)" valueReference="206" description="Time derivative of T2.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="153"/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="der(T3.x)" valueReference="207" description="Time derivative of T3.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="154"/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="der(T4.x)" valueReference="208" description="Time derivative of T4.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="155"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="der(T5.x)" valueReference="209" description="Time derivative of T5.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="156"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="der(T6.x)" valueReference="210" description="Time derivative of T6.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="157"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="der(T7.x)" valueReference="211" description="Time derivative of T7.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="158"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="der(T8.x)" valueReference="212" description="Time derivative of T8.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="159"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="der(T9.x)" valueReference="213" description="Time derivative of T9.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="160"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="der(T10.x)" valueReference="214" description="Time derivative of T10.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="161"/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="der(T11.x)" valueReference="215" description="Time derivative of T11.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="162"/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="der(T12.x)" valueReference="216" description="Time derivative of T12.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="163"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="der(L1.x)" valueReference="217" description="Time derivative of L1.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="164"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="der(L2.x)" valueReference="218" description="Time derivative of L2.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="165"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="der(L3.x)" valueReference="219" description="Time derivative of L3.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="166"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="der(L4.x)" valueReference="220" description="Time derivative of L4.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="167"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="der(L5.x)" valueReference="221" description="Time derivative of L5.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="168"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="der(Pelvis.x)" valueReference="222" description="Time derivative of Pelvis.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="169"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="der(Head.v)" valueReference="223" description="Time derivative of Head.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="170"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="der(C1.v)" valueReference="224" description="Time derivative of C1.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="171"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="der(C2.v)" valueReference="225" description="Time derivative of C2.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="172"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="der(C3.v)" valueReference="226" description="Time derivative of C3.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="173"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="der(C4.v)" valueReference="227" description="Time derivative of C4.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="174"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="der(C5.v)" valueReference="228" description="Time derivative of C5.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="175"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="der(C6.v)" valueReference="229" description="Time derivative of C6.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="176"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="der(C7.v)" valueReference="230" description="Time derivative of C7.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="177"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="der(T1.v)" valueReference="231" description="Time derivative of T1.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="178"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="der(T2.v)" valueReference="232" description="Time derivative of T2.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="179"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="der(T3.v)" valueReference="233" description="Time derivative of T3.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="180"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="der(T4.v)" valueReference="234" description="Time derivative of T4.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="181"/>
+    </ScalarVariable>
+    <!-- index 236 -->
+    <ScalarVariable name="der(T5.v)" valueReference="235" description="Time derivative of T5.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="182"/>
+    </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="der(T6.v)" valueReference="236" description="Time derivative of T6.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="183"/>
+    </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="der(T7.v)" valueReference="237" description="Time derivative of T7.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="184"/>
+    </ScalarVariable>
+    <!-- index 239 -->
+    <ScalarVariable name="der(T8.v)" valueReference="238" description="Time derivative of T8.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="185"/>
+    </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="der(T9.v)" valueReference="239" description="Time derivative of T9.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="186"/>
+    </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="der(T10.v)" valueReference="240" description="Time derivative of T10.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="187"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="der(T11.v)" valueReference="241" description="Time derivative of T11.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="188"/>
+    </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="der(T12.v)" valueReference="242" description="Time derivative of T12.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="189"/>
+    </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="der(L1.v)" valueReference="243" description="Time derivative of L1.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="190"/>
+    </ScalarVariable>
+    <!-- index 245 -->
+    <ScalarVariable name="der(L2.v)" valueReference="244" description="Time derivative of L2.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="191"/>
+    </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="der(L3.v)" valueReference="245" description="Time derivative of L3.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="192"/>
+    </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="der(L4.v)" valueReference="246" description="Time derivative of L4.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="193"/>
+    </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="der(L5.v)" valueReference="247" description="Time derivative of L5.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="194"/>
+    </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="der(Pelvis.v)" valueReference="248" description="Time derivative of Pelvis.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="195"/>
+    </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="der(DRI.x)" valueReference="249" description="Time derivative of DRI.x" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" derivative="196"/>
+    </ScalarVariable>
+    <!-- index 251 -->
+    <ScalarVariable name="der(DRI.v)" valueReference="250" description="Time derivative of DRI.v" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2" derivative="197"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <!-- Output dependencies on the input are the true ones, not "all feedthrough": the absolute
@@ -682,91 +1132,157 @@
          on the states only. Pelvis.force (m_Pelvis * a with a rigid seat) and seat_force (which contains
          m_Pelvis * (a + g)) depend on seat_acceleration directly; with cushion = true they do not, and the
          declared dependency is then a permitted superset. tests/fmi_interface.rs checks this numerically. -->
+    <!-- Knowns are the input and the continuous states (the state vector is the order of
+         Derivatives: every <body>.x, every <body>.v, DRI.x, DRI.v). The dependencies are the
+         structural ones of the tridiagonal chain: der(<body>.v) on the body and its neighbours and
+         the input, disc quantities on the two bodies they join. The accelerations x_i" + a of the
+         moving bodies do not contain a, since x" = -M^-1 (K x + C v) - (a + g), so only Pelvis.force
+         (m_Pelvis * a with a rigid seat) and seat_force (which contains m_Pelvis * (a + g)) depend on
+         seat_acceleration directly. The Pelvis states act only with cushion = true; with the rigid seat
+         the declared dependencies on them (and the two direct ones on the input) are a permitted superset.
+         tests/fmi_interface.rs and tests/fmi_model_exchange.rs check these numerically. -->
     <Outputs>
-      <Unknown index="2" dependencies=""/>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="1"/>
-      <Unknown index="78" dependencies="1"/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
+      <Unknown index="2" dependencies="144 145"/>
+      <Unknown index="3" dependencies="145 146"/>
+      <Unknown index="4" dependencies="146 147"/>
+      <Unknown index="5" dependencies="147 148"/>
+      <Unknown index="6" dependencies="148 149"/>
+      <Unknown index="7" dependencies="149 150"/>
+      <Unknown index="8" dependencies="150 151"/>
+      <Unknown index="9" dependencies="151 152"/>
+      <Unknown index="10" dependencies="152 153"/>
+      <Unknown index="11" dependencies="153 154"/>
+      <Unknown index="12" dependencies="154 155"/>
+      <Unknown index="13" dependencies="155 156"/>
+      <Unknown index="14" dependencies="156 157"/>
+      <Unknown index="15" dependencies="157 158"/>
+      <Unknown index="16" dependencies="158 159"/>
+      <Unknown index="17" dependencies="159 160"/>
+      <Unknown index="18" dependencies="160 161"/>
+      <Unknown index="19" dependencies="161 162"/>
+      <Unknown index="20" dependencies="162 163"/>
+      <Unknown index="21" dependencies="163 164"/>
+      <Unknown index="22" dependencies="164 165"/>
+      <Unknown index="23" dependencies="165 166"/>
+      <Unknown index="24" dependencies="166 167"/>
+      <Unknown index="25" dependencies="167 168"/>
+      <Unknown index="26" dependencies="168 169"/>
+      <Unknown index="27" dependencies="144 145 170 171"/>
+      <Unknown index="28" dependencies="145 146 171 172"/>
+      <Unknown index="29" dependencies="146 147 172 173"/>
+      <Unknown index="30" dependencies="147 148 173 174"/>
+      <Unknown index="31" dependencies="148 149 174 175"/>
+      <Unknown index="32" dependencies="149 150 175 176"/>
+      <Unknown index="33" dependencies="150 151 176 177"/>
+      <Unknown index="34" dependencies="151 152 177 178"/>
+      <Unknown index="35" dependencies="152 153 178 179"/>
+      <Unknown index="36" dependencies="153 154 179 180"/>
+      <Unknown index="37" dependencies="154 155 180 181"/>
+      <Unknown index="38" dependencies="155 156 181 182"/>
+      <Unknown index="39" dependencies="156 157 182 183"/>
+      <Unknown index="40" dependencies="157 158 183 184"/>
+      <Unknown index="41" dependencies="158 159 184 185"/>
+      <Unknown index="42" dependencies="159 160 185 186"/>
+      <Unknown index="43" dependencies="160 161 186 187"/>
+      <Unknown index="44" dependencies="161 162 187 188"/>
+      <Unknown index="45" dependencies="162 163 188 189"/>
+      <Unknown index="46" dependencies="163 164 189 190"/>
+      <Unknown index="47" dependencies="164 165 190 191"/>
+      <Unknown index="48" dependencies="165 166 191 192"/>
+      <Unknown index="49" dependencies="166 167 192 193"/>
+      <Unknown index="50" dependencies="167 168 193 194"/>
+      <Unknown index="51" dependencies="168 169 194 195"/>
+      <Unknown index="52" dependencies="144 145 170 171"/>
+      <Unknown index="53" dependencies="144 145 146 170 171 172"/>
+      <Unknown index="54" dependencies="145 146 147 171 172 173"/>
+      <Unknown index="55" dependencies="146 147 148 172 173 174"/>
+      <Unknown index="56" dependencies="147 148 149 173 174 175"/>
+      <Unknown index="57" dependencies="148 149 150 174 175 176"/>
+      <Unknown index="58" dependencies="149 150 151 175 176 177"/>
+      <Unknown index="59" dependencies="150 151 152 176 177 178"/>
+      <Unknown index="60" dependencies="151 152 153 177 178 179"/>
+      <Unknown index="61" dependencies="152 153 154 178 179 180"/>
+      <Unknown index="62" dependencies="153 154 155 179 180 181"/>
+      <Unknown index="63" dependencies="154 155 156 180 181 182"/>
+      <Unknown index="64" dependencies="155 156 157 181 182 183"/>
+      <Unknown index="65" dependencies="156 157 158 182 183 184"/>
+      <Unknown index="66" dependencies="157 158 159 183 184 185"/>
+      <Unknown index="67" dependencies="158 159 160 184 185 186"/>
+      <Unknown index="68" dependencies="159 160 161 185 186 187"/>
+      <Unknown index="69" dependencies="160 161 162 186 187 188"/>
+      <Unknown index="70" dependencies="161 162 163 187 188 189"/>
+      <Unknown index="71" dependencies="162 163 164 188 189 190"/>
+      <Unknown index="72" dependencies="163 164 165 189 190 191"/>
+      <Unknown index="73" dependencies="164 165 166 190 191 192"/>
+      <Unknown index="74" dependencies="165 166 167 191 192 193"/>
+      <Unknown index="75" dependencies="166 167 168 192 193 194"/>
+      <Unknown index="76" dependencies="167 168 169 193 194 195"/>
+      <Unknown index="77" dependencies="1 168 169 194 195"/>
+      <Unknown index="78" dependencies="1 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195"/>
+      <Unknown index="79" dependencies="144 145 170 171"/>
+      <Unknown index="80" dependencies="196"/>
+      <Unknown index="81" dependencies="196"/>
+      <Unknown index="82" dependencies="169"/>
     </Outputs>
-    <!-- At initialization the outputs depend on the physical parameters (a superset: the static
-         state under gravity involves every mass and stiffness); DRI and DRI_max start at 0. -->
+    <Derivatives>
+      <Unknown index="198" dependencies="170"/>
+      <Unknown index="199" dependencies="171"/>
+      <Unknown index="200" dependencies="172"/>
+      <Unknown index="201" dependencies="173"/>
+      <Unknown index="202" dependencies="174"/>
+      <Unknown index="203" dependencies="175"/>
+      <Unknown index="204" dependencies="176"/>
+      <Unknown index="205" dependencies="177"/>
+      <Unknown index="206" dependencies="178"/>
+      <Unknown index="207" dependencies="179"/>
+      <Unknown index="208" dependencies="180"/>
+      <Unknown index="209" dependencies="181"/>
+      <Unknown index="210" dependencies="182"/>
+      <Unknown index="211" dependencies="183"/>
+      <Unknown index="212" dependencies="184"/>
+      <Unknown index="213" dependencies="185"/>
+      <Unknown index="214" dependencies="186"/>
+      <Unknown index="215" dependencies="187"/>
+      <Unknown index="216" dependencies="188"/>
+      <Unknown index="217" dependencies="189"/>
+      <Unknown index="218" dependencies="190"/>
+      <Unknown index="219" dependencies="191"/>
+      <Unknown index="220" dependencies="192"/>
+      <Unknown index="221" dependencies="193"/>
+      <Unknown index="222" dependencies="194"/>
+      <Unknown index="223" dependencies="195"/>
+      <Unknown index="224" dependencies="1 144 145 170 171"/>
+      <Unknown index="225" dependencies="1 144 145 146 170 171 172"/>
+      <Unknown index="226" dependencies="1 145 146 147 171 172 173"/>
+      <Unknown index="227" dependencies="1 146 147 148 172 173 174"/>
+      <Unknown index="228" dependencies="1 147 148 149 173 174 175"/>
+      <Unknown index="229" dependencies="1 148 149 150 174 175 176"/>
+      <Unknown index="230" dependencies="1 149 150 151 175 176 177"/>
+      <Unknown index="231" dependencies="1 150 151 152 176 177 178"/>
+      <Unknown index="232" dependencies="1 151 152 153 177 178 179"/>
+      <Unknown index="233" dependencies="1 152 153 154 178 179 180"/>
+      <Unknown index="234" dependencies="1 153 154 155 179 180 181"/>
+      <Unknown index="235" dependencies="1 154 155 156 180 181 182"/>
+      <Unknown index="236" dependencies="1 155 156 157 181 182 183"/>
+      <Unknown index="237" dependencies="1 156 157 158 182 183 184"/>
+      <Unknown index="238" dependencies="1 157 158 159 183 184 185"/>
+      <Unknown index="239" dependencies="1 158 159 160 184 185 186"/>
+      <Unknown index="240" dependencies="1 159 160 161 185 186 187"/>
+      <Unknown index="241" dependencies="1 160 161 162 186 187 188"/>
+      <Unknown index="242" dependencies="1 161 162 163 187 188 189"/>
+      <Unknown index="243" dependencies="1 162 163 164 188 189 190"/>
+      <Unknown index="244" dependencies="1 163 164 165 189 190 191"/>
+      <Unknown index="245" dependencies="1 164 165 166 190 191 192"/>
+      <Unknown index="246" dependencies="1 165 166 167 191 192 193"/>
+      <Unknown index="247" dependencies="1 166 167 168 192 193 194"/>
+      <Unknown index="248" dependencies="1 167 168 169 193 194 195"/>
+      <Unknown index="249" dependencies="1 168 169 194 195"/>
+      <Unknown index="250" dependencies="197"/>
+      <Unknown index="251" dependencies="1 196 197"/>
+    </Derivatives>
+    <!-- At initialization the outputs and the displacement states depend on the physical parameters
+         (a superset: the static state under gravity involves every mass and stiffness); DRI, DRI_max,
+         the velocities and the DRI states start at 0; der(x) = v = 0 and der(v) = -a at rest. -->
     <InitialUnknowns>
       <Unknown index="2" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
       <Unknown index="3" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
@@ -849,6 +1365,114 @@
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="144" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="145" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="146" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="147" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="148" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="149" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="150" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="151" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="152" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="153" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="154" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="155" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="156" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="157" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="158" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="159" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="160" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="161" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="162" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="163" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="164" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="165" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="166" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="167" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="168" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="169" dependencies="83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 140 141 142 143"/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies="1"/>
+      <Unknown index="225" dependencies="1"/>
+      <Unknown index="226" dependencies="1"/>
+      <Unknown index="227" dependencies="1"/>
+      <Unknown index="228" dependencies="1"/>
+      <Unknown index="229" dependencies="1"/>
+      <Unknown index="230" dependencies="1"/>
+      <Unknown index="231" dependencies="1"/>
+      <Unknown index="232" dependencies="1"/>
+      <Unknown index="233" dependencies="1"/>
+      <Unknown index="234" dependencies="1"/>
+      <Unknown index="235" dependencies="1"/>
+      <Unknown index="236" dependencies="1"/>
+      <Unknown index="237" dependencies="1"/>
+      <Unknown index="238" dependencies="1"/>
+      <Unknown index="239" dependencies="1"/>
+      <Unknown index="240" dependencies="1"/>
+      <Unknown index="241" dependencies="1"/>
+      <Unknown index="242" dependencies="1"/>
+      <Unknown index="243" dependencies="1"/>
+      <Unknown index="244" dependencies="1"/>
+      <Unknown index="245" dependencies="1"/>
+      <Unknown index="246" dependencies="1"/>
+      <Unknown index="247" dependencies="1"/>
+      <Unknown index="248" dependencies="1"/>
+      <Unknown index="249" dependencies="1"/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies="1"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

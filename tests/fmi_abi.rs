@@ -105,12 +105,7 @@ fn newmark_solver_is_selectable_and_converges_to_the_exact_one() {
 fn instantiate_refuses_bad_arguments_with_a_reason() {
     let cases: Vec<(&str, fmi2Type, String, &str)> = vec![
         ("spine", fmi2CoSimulation, "{not-the-guid}".into(), "GUID"),
-        (
-            "spine",
-            fmi2ModelExchange,
-            GUID.into(),
-            "Co-Simulation only",
-        ),
+        ("spine", fmi2ModelExchange, "{not-the-guid}".into(), "GUID"),
         ("spine", 7, GUID.into(), "fmuType"),
         ("", fmi2CoSimulation, GUID.into(), "instanceName"),
     ];
@@ -432,28 +427,23 @@ fn calls_in_the_wrong_state_are_logged_errors() {
     assert_eq!(fmu.reset(), fmi2OK);
     fmu.initialize();
     assert_eq!(fmu.do_step(0.0, H), fmi2OK);
-    // Model Exchange and the capabilities not declared are refused with a reason.
-    let fmu = Fmu::new(false);
-    fmu.initialize();
-    fmu.assert_error(unsafe { fmi2SetTime(fmu.c, 0.0) }, "Model Exchange");
-    let fmu = Fmu::new(false);
-    fmu.initialize();
-    fmu.assert_error(unsafe { fmi2CancelStep(fmu.c) }, "synchronous");
+    // Model Exchange functions on a Co-Simulation instance are refused with a reason.
     let fmu = Fmu::new(false);
     fmu.initialize();
     fmu.assert_error(
-        unsafe {
-            fmi2GetDirectionalDerivative(
-                fmu.c,
-                std::ptr::null(),
-                0,
-                std::ptr::null(),
-                0,
-                std::ptr::null(),
-                std::ptr::null_mut(),
-            )
-        },
-        "providesDirectionalDerivative",
+        unsafe { fmi2SetTime(fmu.c, 0.0) },
+        "fmi2SetTime is a Model Exchange function",
+    );
+    let fmu = Fmu::new(false);
+    fmu.initialize();
+    fmu.assert_error(unsafe { fmi2CancelStep(fmu.c) }, "synchronous");
+    // In Co-Simulation the knowns of a directional derivative are the inputs only.
+    let fmu = Fmu::new(false);
+    fmu.initialize();
+    let (unknown, known, seed, mut out) = (vr_of("DRI"), vr_of("Head.x"), 1.0, 0.0);
+    fmu.assert_error(
+        unsafe { fmi2GetDirectionalDerivative(fmu.c, &unknown, 1, &known, 1, &seed, &mut out) },
+        "in Co-Simulation the knowns are the inputs only",
     );
 }
 

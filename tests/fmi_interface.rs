@@ -226,8 +226,10 @@ fn declared_output_dependencies_are_the_true_ones() {
             .filter(|(_, deps)| deps.contains(&input))
             .map(|(i, _)| name_of(*i))
             .collect();
-        // CS knowns are the inputs only (no states are declared).
-        assert!(outputs.iter().all(|(_, d)| d.iter().all(|k| *k == input)));
+        // The knowns are the input and the continuous states (whose dependencies
+        // tests/fmi_model_exchange.rs checks against the Jacobian).
+        assert!(outputs.iter().all(|(_, d)| d.iter().all(|k| *k == input
+            || (vars[k - 1].causality == "local" && !vars[k - 1].name.starts_with("der(")))));
         let rigid = outputs_depending_on_the_input(false, 0.0);
         assert_eq!(rigid, declared, "rigid seat: true feedthrough vs declared");
         assert_eq!(
@@ -240,11 +242,35 @@ fn declared_output_dependencies_are_the_true_ones() {
         assert!(cushioned.is_subset(&declared), "{cushioned:?}");
         assert!(cushioned.is_empty(), "{cushioned:?}");
 
-        // InitialUnknowns: exactly the outputs (all initial="calculated"), in index order,
-        // the same input dependencies, and only inputs and exact-initial parameters as knowns.
+        // InitialUnknowns: the outputs (all initial="calculated"), then the continuous states
+        // and their derivatives (all calculated), in index order; for the outputs the same
+        // input dependencies; only inputs and exact-initial parameters as knowns.
         let initial = unknowns(doc, "InitialUnknowns");
         let indices: Vec<usize> = initial.iter().map(|(i, _)| *i).collect();
-        assert_eq!(indices, outputs.iter().map(|(i, _)| *i).collect::<Vec<_>>());
+        let derivatives = unknowns(doc, "Derivatives");
+        let mut expected: Vec<usize> = outputs.iter().map(|(i, _)| *i).collect();
+        expected.extend(
+            vars.iter()
+                .filter(|v| v.causality == "local")
+                .map(|v| v.index),
+        );
+        assert_eq!(
+            derivatives.len() * 2,
+            vars.iter().filter(|v| v.causality == "local").count()
+        );
+        assert_eq!(indices, expected);
+        assert!(indices.windows(2).all(|w| w[0] < w[1]));
+        for (i, deps) in &initial {
+            for k in deps {
+                let c = &vars[k - 1].causality;
+                assert!(
+                    c == "input" || c == "parameter",
+                    "{} depends on {}",
+                    name_of(*i),
+                    name_of(*k)
+                );
+            }
+        }
         for ((i, deps), (_, out_deps)) in initial.iter().zip(&outputs) {
             assert_eq!(
                 deps.contains(&input),
@@ -317,10 +343,16 @@ fn the_document_declares_what_the_fmu_implements() {
         assert_eq!(cs.attribute("canInterpolateInputs"), Some("true"));
         assert_eq!(cs.attribute("canGetAndSetFMUstate"), Some("true"));
         assert_eq!(cs.attribute("canSerializeFMUstate"), Some("true"));
-        // Not implemented, so not claimed.
-        assert_eq!(cs.attribute("maxOutputDerivativeOrder"), Some("0"));
-        assert_eq!(cs.attribute("providesDirectionalDerivative"), Some("false"));
-        assert!(root.children().all(|n| !n.has_tag_name("ModelExchange")));
+        assert_eq!(cs.attribute("maxOutputDerivativeOrder"), Some("1"));
+        assert_eq!(cs.attribute("providesDirectionalDerivative"), Some("true"));
+        let me = root
+            .children()
+            .find(|n| n.has_tag_name("ModelExchange"))
+            .unwrap();
+        assert_eq!(me.attribute("modelIdentifier"), Some("SpineEjection"));
+        assert_eq!(me.attribute("providesDirectionalDerivative"), Some("true"));
+        assert_eq!(me.attribute("canGetAndSetFMUstate"), Some("true"));
+        assert_eq!(root.attribute("numberOfEventIndicators"), Some("0"));
         let de = root
             .children()
             .find(|n| n.has_tag_name("DefaultExperiment"))

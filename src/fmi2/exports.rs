@@ -1,7 +1,7 @@
 //! The exported FMI 2.0 C functions: every function of fmi2Functions.h, Co-Simulation and Model
 //! Exchange (an importer may load every symbol). Each one checks its pointers, catches panics,
-//! logs a failure through the importer's logger and returns a clean fmi2Status; the Model
-//! Exchange functions report that this FMU is Co-Simulation only.
+//! logs a failure through the importer's logger and returns a clean fmi2Status. A function of
+//! one interface called on an instance of the other is refused with a reason.
 
 #![allow(non_snake_case)]
 
@@ -646,24 +646,29 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 // ------------------------------------------------------------------------------------------
-// Directional derivatives (not provided)
+// Directional derivatives
 
 /// # Safety
-/// FMI 2.0 contract.
+/// FMI 2.0 contract: `vUnknown_ref`/`dvUnknown` hold `nUnknown` elements, `vKnown_ref`/`dvKnown`
+/// `nKnown`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        call(c, "fmi2GetDirectionalDerivative", |_| {
-            Err("not supported (providesDirectionalDerivative=\"false\")".into())
+        call(c, "fmi2GetDirectionalDerivative", |inst| {
+            let unknowns = slice(vUnknown_ref, nUnknown, "vUnknown_ref")?;
+            let knowns = slice(vKnown_ref, nKnown, "vKnown_ref")?;
+            let seed = slice(dvKnown, nKnown, "dvKnown")?;
+            let out = slice_mut(dvUnknown, nUnknown, "dvUnknown")?;
+            inst.directional_derivative(unknowns, knowns, seed, out)
         })
     }
 }
@@ -697,15 +702,18 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        call(c, "fmi2GetRealOutputDerivatives", |_| {
-            Err("not supported (maxOutputDerivativeOrder=\"0\")".into())
+        call(c, "fmi2GetRealOutputDerivatives", |inst| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let orders = slice(order, nvr, "order")?;
+            let values = slice_mut(value, nvr, "value")?;
+            inst.output_derivatives(vrs, orders, values)
         })
     }
 }
@@ -733,7 +741,8 @@ pub unsafe extern "C" fn fmi2DoStep(
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        call(c, "fmi2CancelStep", |_| {
+        call(c, "fmi2CancelStep", |inst| {
+            inst.require_interface("fmi2CancelStep", false)?;
             Err("fmi2DoStep is synchronous: there is never a step in progress to cancel".into())
         })
     }
@@ -750,6 +759,7 @@ unsafe fn status_call<T>(
     // SAFETY: FMI contract.
     unsafe {
         call(c, function, |inst| {
+            inst.require_interface(function, false)?;
             inst.require(function, STATUS_PHASES)?;
             if value.is_null() {
                 return Err("value is NULL".into());
@@ -836,27 +846,35 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 }
 
 // ------------------------------------------------------------------------------------------
-// Model Exchange (not implemented: the FMU declares Co-Simulation only)
-
-const NO_ME: &str = "Model Exchange is not supported: this FMU implements Co-Simulation only";
+// Model Exchange
 
 /// # Safety
 /// FMI 2.0 contract.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2EnterEventMode", |_| Err(NO_ME.into())) }
+    unsafe { call(c, "fmi2EnterEventMode", |i| i.enter_event_mode()) }
 }
 
 /// # Safety
-/// FMI 2.0 contract.
+/// FMI 2.0 contract: `fmi2eventInfo` valid for writing.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(
     c: fmi2Component,
-    _fmi2eventInfo: *mut fmi2EventInfo,
+    fmi2eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2NewDiscreteStates", |_| Err(NO_ME.into())) }
+    unsafe {
+        call(c, "fmi2NewDiscreteStates", |inst| {
+            if fmi2eventInfo.is_null() {
+                return Err("fmi2eventInfo is NULL".into());
+            }
+            let mut info = fmi2EventInfo::default();
+            let status = inst.new_discrete_states(&mut info)?;
+            *fmi2eventInfo = info;
+            Ok(status)
+        })
+    }
 }
 
 /// # Safety
@@ -864,92 +882,125 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2EnterContinuousTimeMode", |_| Err(NO_ME.into())) }
+    unsafe {
+        call(c, "fmi2EnterContinuousTimeMode", |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
 }
 
 /// # Safety
-/// FMI 2.0 contract.
+/// FMI 2.0 contract: `enterEventMode` and `terminateSimulation` valid for writing.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     c: fmi2Component,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-    _enterEventMode: *mut fmi2Boolean,
-    _terminateSimulation: *mut fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2CompletedIntegratorStep", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2SetTime", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
-    c: fmi2Component,
-    _x: *const fmi2Real,
-    _nx: usize,
-) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2SetContinuousStates", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDerivatives(
-    c: fmi2Component,
-    _derivatives: *mut fmi2Real,
-    _nx: usize,
-) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2GetDerivatives", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetEventIndicators(
-    c: fmi2Component,
-    _eventIndicators: *mut fmi2Real,
-    _ni: usize,
-) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2GetEventIndicators", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetContinuousStates(
-    c: fmi2Component,
-    _x: *mut fmi2Real,
-    _nx: usize,
-) -> fmi2Status {
-    // SAFETY: FMI contract.
-    unsafe { call(c, "fmi2GetContinuousStates", |_| Err(NO_ME.into())) }
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-    c: fmi2Component,
-    _x_nominal: *mut fmi2Real,
-    _nx: usize,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        call(
-            c,
-            "fmi2GetNominalsOfContinuousStates",
-            |_| Err(NO_ME.into()),
-        )
+        call(c, "fmi2CompletedIntegratorStep", |inst| {
+            if enterEventMode.is_null() || terminateSimulation.is_null() {
+                return Err("enterEventMode or terminateSimulation is NULL".into());
+            }
+            let (event, terminate) = inst.completed_integrator_step()?;
+            *enterEventMode = event as fmi2Boolean;
+            *terminateSimulation = terminate as fmi2Boolean;
+            Ok(fmi2OK)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { call(c, "fmi2SetTime", |i| i.set_time(time)) }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x` holds `nx` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        call(c, "fmi2SetContinuousStates", |inst| {
+            let values = slice(x, nx, "x")?;
+            inst.set_continuous_states(values)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `derivatives` holds `nx` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        call(c, "fmi2GetDerivatives", |inst| {
+            let out = slice_mut(derivatives, nx, "derivatives")?;
+            inst.get_derivatives(out)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `eventIndicators` holds `ni` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        call(c, "fmi2GetEventIndicators", |inst| {
+            let out = slice_mut(eventIndicators, ni, "eventIndicators")?;
+            inst.get_event_indicators(out)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x` holds `nx` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        call(c, "fmi2GetContinuousStates", |inst| {
+            let out = slice_mut(x, nx, "x")?;
+            inst.get_continuous_states(out)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x_nominal` holds `nx` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        call(c, "fmi2GetNominalsOfContinuousStates", |inst| {
+            let out = slice_mut(x_nominal, nx, "x_nominal")?;
+            inst.get_nominals(out)
+        })
     }
 }

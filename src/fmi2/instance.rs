@@ -6,15 +6,17 @@ use std::collections::HashSet;
 use std::ffi::{CStr, CString};
 use std::path::PathBuf;
 
+use crate::dri::{dri_derivative, hermite_peak};
 use crate::model::{Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
 use crate::outputs::Outputs;
-use crate::simulation::{Simulation, Solver};
+use crate::simulation::{Simulation, Solver, State};
 use crate::subject::Subject;
 
 use super::interface::{
-    Binding, Bound, Causality, GUID, Kind, LOG_CATEGORIES, Start, VARIABLES, Variable,
-    enumeration_value, lookup,
+    Binding, Bound, Causality, GUID, Kind, LOG_CATEGORIES, MODEL_EXCHANGE,
+    NUMBER_OF_EVENT_INDICATORS, STATE_COUNT, STATE_VECTOR, Start, StateVariable, VARIABLES,
+    Variable, enumeration_value, lookup,
 };
 use super::snapshot::Snapshot;
 use super::types::*;
@@ -22,7 +24,8 @@ use super::types::*;
 /// Marks a live instance, so that a stale or foreign pointer is refused rather than used.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x5350_494e_4546_4d55;
 
-/// The FMI 2.0 Co-Simulation states (fmi2DoStep is synchronous, so there is no step in progress).
+/// The FMI 2.0 states: Co-Simulation (fmi2DoStep is synchronous, so there is no step in
+/// progress) and Model Exchange (event and continuous-time modes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Phase {
     Instantiated,
@@ -31,6 +34,8 @@ pub enum Phase {
     StepFailed,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 }
 
 pub(crate) const ALL_PHASES: &[Phase] = &[
@@ -40,6 +45,8 @@ pub(crate) const ALL_PHASES: &[Phase] = &[
     Phase::StepFailed,
     Phase::Terminated,
     Phase::Error,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
 ];
 pub(crate) const GET_PHASES: &[Phase] = &[
     Phase::InitializationMode,
@@ -47,11 +54,42 @@ pub(crate) const GET_PHASES: &[Phase] = &[
     Phase::StepFailed,
     Phase::Terminated,
     Phase::Error,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
 ];
 pub(crate) const SET_PHASES: &[Phase] = &[
     Phase::Instantiated,
     Phase::InitializationMode,
     Phase::StepComplete,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
+];
+/// fmi2GetEventIndicators and fmi2GetContinuousStates.
+const ME_READ_STATE_PHASES: &[Phase] = &[
+    Phase::InitializationMode,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
+    Phase::Terminated,
+    Phase::Error,
+];
+const ME_DERIVATIVE_PHASES: &[Phase] = &[
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
+    Phase::Terminated,
+    Phase::Error,
+];
+const ME_NOMINAL_PHASES: &[Phase] = &[
+    Phase::Instantiated,
+    Phase::EventMode,
+    Phase::ContinuousTimeMode,
+    Phase::Terminated,
+    Phase::Error,
+];
+const OUTPUT_DERIVATIVE_PHASES: &[Phase] = &[
+    Phase::StepComplete,
+    Phase::StepFailed,
+    Phase::Terminated,
+    Phase::Error,
 ];
 pub(crate) const STATUS_PHASES: &[Phase] =
     &[Phase::StepComplete, Phase::StepFailed, Phase::Terminated];
@@ -384,6 +422,7 @@ pub(crate) type CallResult = Result<fmi2Status, String>;
 
 pub(crate) struct Instance {
     pub(crate) magic: u64,
+    pub(crate) fmu_type: fmi2Type,
     pub(crate) logger: Logger,
     logging_on_at_instantiation: bool,
     pub(crate) resource_path: Option<PathBuf>,
@@ -391,6 +430,12 @@ pub(crate) struct Instance {
     parameters: Parameters,
     input: f64,
     input_derivative: Option<f64>,
+    /// Slope of the input over the last fmi2DoStep (0 when it was held): the ȧ of
+    /// fmi2GetRealOutputDerivatives.
+    last_step_input_rate: f64,
+    /// Model Exchange: the last accepted point (time, DRI state) from which `DRI_max` is
+    /// updated with the Hermite peak of the next accepted step.
+    dri_commit: (f64, [f64; 2]),
     start_time: f64,
     stop_time: Option<f64>,
     last_successful_time: f64,
@@ -424,12 +469,14 @@ impl Instance {
         if name.is_empty() {
             return Err("instanceName is empty".into());
         }
-        if fmu_type == fmi2ModelExchange {
+        if fmu_type == fmi2ModelExchange && !MODEL_EXCHANGE {
             return Err(
-                "fmuType is fmi2ModelExchange, but this FMU implements Co-Simulation only".into(),
+                "fmuType is fmi2ModelExchange, but modelDescription.xml declares Co-Simulation \
+                 only"
+                    .into(),
             );
         }
-        if fmu_type != fmi2CoSimulation {
+        if fmu_type != fmi2CoSimulation && fmu_type != fmi2ModelExchange {
             return Err(format!(
                 "fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"
             ));
@@ -463,6 +510,7 @@ impl Instance {
         };
         let mut instance = Instance {
             magic: INSTANCE_MAGIC,
+            fmu_type,
             logger,
             logging_on_at_instantiation: logging_on,
             resource_path,
@@ -470,6 +518,8 @@ impl Instance {
             parameters: Parameters::from_start_values(),
             input: input_start(),
             input_derivative: None,
+            last_step_input_rate: 0.0,
+            dri_commit: (0.0, [0.0; 2]),
             start_time: 0.0,
             stop_time: None,
             last_successful_time: 0.0,
@@ -481,7 +531,12 @@ impl Instance {
             Some(p) => format!("resources at {}", p.display()),
             None => "no resource location".to_owned(),
         };
-        instance.event(&format!("instantiated ({resources})"));
+        let interface = if fmu_type == fmi2ModelExchange {
+            "Model Exchange"
+        } else {
+            "Co-Simulation"
+        };
+        instance.event(&format!("instantiated for {interface} ({resources})"));
         Ok(instance)
     }
 
@@ -490,6 +545,8 @@ impl Instance {
         self.parameters = Parameters::from_start_values();
         self.input = input_start();
         self.input_derivative = None;
+        self.last_step_input_rate = 0.0;
+        self.dri_commit = (0.0, [0.0; 2]);
         self.start_time = 0.0;
         self.stop_time = None;
         self.last_successful_time = 0.0;
@@ -505,6 +562,29 @@ impl Instance {
 
     pub(crate) fn error(&self, message: &str) {
         self.logger.log(fmi2Error, CATEGORY_ERROR, message);
+    }
+
+    pub(crate) fn model_exchange(&self) -> bool {
+        self.fmu_type == fmi2ModelExchange
+    }
+
+    /// Checks that `function`, of the given interface, may be called on this instance.
+    pub(crate) fn require_interface(
+        &self,
+        function: &str,
+        model_exchange: bool,
+    ) -> Result<(), String> {
+        match (model_exchange, self.model_exchange()) {
+            (true, false) => Err(format!(
+                "{function} is a Model Exchange function; this instance was instantiated for \
+                 Co-Simulation"
+            )),
+            (false, true) => Err(format!(
+                "{function} is a Co-Simulation function; this instance was instantiated for \
+                 Model Exchange"
+            )),
+            _ => Ok(()),
+        }
     }
 
     pub(crate) fn require(&self, function: &str, allowed: &[Phase]) -> Result<(), String> {
@@ -569,13 +649,26 @@ impl Instance {
         self.require("fmi2ExitInitializationMode", &[Phase::InitializationMode])?;
         let sim = self.ensure_simulation()?;
         sim.reset();
-        self.phase = Phase::StepComplete;
-        self.event("initialized");
+        self.dri_commit = (sim.time(), sim.state().dri);
+        if self.model_exchange() {
+            self.phase = Phase::EventMode;
+            self.event("initialized; in event mode");
+        } else {
+            self.phase = Phase::StepComplete;
+            self.event("initialized");
+        }
         Ok(fmi2OK)
     }
 
     pub(crate) fn terminate(&mut self) -> CallResult {
-        self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed])?;
+        if self.model_exchange() {
+            self.require(
+                "fmi2Terminate",
+                &[Phase::EventMode, Phase::ContinuousTimeMode],
+            )?;
+        } else {
+            self.require("fmi2Terminate", &[Phase::StepComplete, Phase::StepFailed])?;
+        }
         self.phase = Phase::Terminated;
         self.event("terminated");
         Ok(fmi2OK)
@@ -605,7 +698,342 @@ impl Instance {
     /// (at rest) whenever they did; after it they are fixed and the simulation is the one run.
     fn outputs(&mut self) -> Result<Outputs, String> {
         let input = self.input;
-        Ok(self.ensure_simulation()?.outputs(input))
+        let model_exchange = self.model_exchange();
+        let mut outputs = self.ensure_simulation()?.outputs(input);
+        if model_exchange {
+            // The committed maximum over accepted steps, and the DRI now.
+            outputs.dri_max = outputs.dri_max.max(outputs.dri);
+        }
+        Ok(outputs)
+    }
+
+    /// The continuous state vector now (the Pelvis states are 0 with the rigid seat).
+    fn continuous_states(&mut self) -> Result<[f64; STATE_COUNT], String> {
+        let sim = self.ensure_simulation()?;
+        let s = sim.state();
+        let mut out = [0.0; STATE_COUNT];
+        for (i, (x, v)) in s.x.iter().zip(&s.v).enumerate() {
+            out[StateVariable::X(i).slot()] = *x;
+            out[StateVariable::V(i).slot()] = *v;
+        }
+        out[StateVariable::DriX.slot()] = s.dri[0];
+        out[StateVariable::DriV.slot()] = s.dri[1];
+        Ok(out)
+    }
+
+    /// The derivatives of the state vector at the current state and input.
+    fn derivatives(&mut self) -> Result<[f64; STATE_COUNT], String> {
+        let input = self.input;
+        let sim = self.ensure_simulation()?;
+        let model = sim.model();
+        let s = sim.state();
+        let mut acceleration = vec![0.0; model.dof()];
+        model.acceleration(
+            &s.x,
+            &s.v,
+            input + model.options().gravity,
+            &mut acceleration,
+        );
+        let mut out = [0.0; STATE_COUNT];
+        for (i, (v, a)) in s.v.iter().zip(&acceleration).enumerate() {
+            out[StateVariable::X(i).slot()] = *v;
+            out[StateVariable::V(i).slot()] = *a;
+        }
+        let dri = dri_derivative(s.dri, input);
+        out[StateVariable::DriX.slot()] = dri[0];
+        out[StateVariable::DriV.slot()] = dri[1];
+        Ok(out)
+    }
+
+    /// Model Exchange: takes the current point as accepted, folding the DRI peak since the
+    /// last accepted point (cubic Hermite interpolant of the DRI states) into `DRI_max`.
+    fn commit_dri(&mut self) {
+        let Some((_, sim)) = self.simulation.as_mut() else {
+            return;
+        };
+        let mut state = sim.state().clone();
+        let (t0, s0) = self.dri_commit;
+        let peak = hermite_peak(t0, s0, state.time, state.dri);
+        if peak > state.dri_max {
+            state.dri_max = peak;
+            sim.set_state(state.clone())
+                .expect("a finite state stays valid");
+        }
+        self.dri_commit = (state.time, state.dri);
+    }
+
+    fn simulation_mut(&mut self) -> Result<&mut Simulation, String> {
+        self.simulation
+            .as_mut()
+            .map(|(_, s)| s)
+            .ok_or_else(|| "the instance is not initialized".to_owned())
+    }
+
+    pub(crate) fn enter_event_mode(&mut self) -> CallResult {
+        self.require_interface("fmi2EnterEventMode", true)?;
+        self.require(
+            "fmi2EnterEventMode",
+            &[Phase::EventMode, Phase::ContinuousTimeMode],
+        )?;
+        self.commit_dri();
+        self.phase = Phase::EventMode;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2NewDiscreteStates: there are no discrete states and no events.
+    pub(crate) fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> CallResult {
+        self.require_interface("fmi2NewDiscreteStates", true)?;
+        self.require("fmi2NewDiscreteStates", &[Phase::EventMode])?;
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2False,
+            terminateSimulation: fmi2False,
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: fmi2False,
+            nextEventTimeDefined: fmi2False,
+            nextEventTime: 0.0,
+        };
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.require_interface("fmi2EnterContinuousTimeMode", true)?;
+        self.require("fmi2EnterContinuousTimeMode", &[Phase::EventMode])?;
+        self.phase = Phase::ContinuousTimeMode;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2CompletedIntegratorStep: the step is accepted; returns (enterEventMode,
+    /// terminateSimulation), both false.
+    pub(crate) fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+        self.require_interface("fmi2CompletedIntegratorStep", true)?;
+        self.require("fmi2CompletedIntegratorStep", &[Phase::ContinuousTimeMode])?;
+        self.commit_dri();
+        Ok((false, false))
+    }
+
+    pub(crate) fn set_time(&mut self, time: f64) -> CallResult {
+        self.require_interface("fmi2SetTime", true)?;
+        self.require(
+            "fmi2SetTime",
+            &[Phase::EventMode, Phase::ContinuousTimeMode],
+        )?;
+        if !time.is_finite() {
+            return Err(format!("fmi2SetTime: time must be finite, got {time}"));
+        }
+        let start = self.start_time;
+        let sim = self.simulation_mut()?;
+        let mut state = sim.state().clone();
+        state.time = time - start;
+        sim.set_state(state).map_err(|e| e.to_string())?;
+        Ok(fmi2OK)
+    }
+
+    fn check_state_count(function: &str, n: usize) -> Result<(), String> {
+        if n == STATE_COUNT {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function}: nx is {n}, the FMU has {STATE_COUNT} continuous states"
+            ))
+        }
+    }
+
+    pub(crate) fn set_continuous_states(&mut self, values: &[f64]) -> CallResult {
+        self.require_interface("fmi2SetContinuousStates", true)?;
+        self.require("fmi2SetContinuousStates", &[Phase::ContinuousTimeMode])?;
+        Self::check_state_count("fmi2SetContinuousStates", values.len())?;
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "fmi2SetContinuousStates: state {k} ({}) is not finite ({})",
+                state_name(k),
+                values[k]
+            ));
+        }
+        let sim = self.simulation_mut()?;
+        let mut state: State = sim.state().clone();
+        let n = state.x.len();
+        for i in 0..n {
+            state.x[i] = values[StateVariable::X(i).slot()];
+            state.v[i] = values[StateVariable::V(i).slot()];
+        }
+        // With the rigid seat the Pelvis states are identically 0: values set are ignored.
+        state.dri = [
+            values[StateVariable::DriX.slot()],
+            values[StateVariable::DriV.slot()],
+        ];
+        sim.set_state(state).map_err(|e| e.to_string())?;
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_continuous_states(&mut self, out: &mut [f64]) -> CallResult {
+        self.require_interface("fmi2GetContinuousStates", true)?;
+        self.require("fmi2GetContinuousStates", ME_READ_STATE_PHASES)?;
+        Self::check_state_count("fmi2GetContinuousStates", out.len())?;
+        out.copy_from_slice(&self.continuous_states()?);
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_derivatives(&mut self, out: &mut [f64]) -> CallResult {
+        self.require_interface("fmi2GetDerivatives", true)?;
+        self.require("fmi2GetDerivatives", ME_DERIVATIVE_PHASES)?;
+        Self::check_state_count("fmi2GetDerivatives", out.len())?;
+        out.copy_from_slice(&self.derivatives()?);
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_event_indicators(&mut self, out: &[f64]) -> CallResult {
+        self.require_interface("fmi2GetEventIndicators", true)?;
+        self.require("fmi2GetEventIndicators", ME_READ_STATE_PHASES)?;
+        if out.len() != NUMBER_OF_EVENT_INDICATORS {
+            return Err(format!(
+                "fmi2GetEventIndicators: ni is {}, the FMU has {NUMBER_OF_EVENT_INDICATORS} \
+                 event indicators",
+                out.len()
+            ));
+        }
+        Ok(fmi2OK)
+    }
+
+    pub(crate) fn get_nominals(&mut self, out: &mut [f64]) -> CallResult {
+        self.require_interface("fmi2GetNominalsOfContinuousStates", true)?;
+        self.require("fmi2GetNominalsOfContinuousStates", ME_NOMINAL_PHASES)?;
+        Self::check_state_count("fmi2GetNominalsOfContinuousStates", out.len())?;
+        for (o, (_, nominal)) in out.iter_mut().zip(STATE_VECTOR.iter()) {
+            *o = *nominal;
+        }
+        Ok(fmi2OK)
+    }
+
+    /// fmi2GetDirectionalDerivative: exact Jacobian–vector products from the model's linear
+    /// structure. Knowns: the input, and in Model Exchange the continuous states; unknowns:
+    /// outputs, and in Model Exchange the state derivatives. `DRI_max` changes like DRI while
+    /// the current DRI is its maximum, else not at all (0).
+    pub(crate) fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        self.require(F, GET_PHASES)?;
+        let me = self.model_exchange();
+        let mut d_state = [0.0; STATE_COUNT];
+        let mut d_input = 0.0;
+        for (&vr, &dv) in knowns.iter().zip(seed) {
+            let b = lookup(vr).ok_or(format!("{F}: unknown value reference {vr} in vKnown_ref"))?;
+            match b.binding {
+                Binding::SeatAcceleration => d_input += dv,
+                Binding::State(s) if me => d_state[s.slot()] += dv,
+                Binding::State(_) => {
+                    return Err(format!(
+                        "{F}: {} is a continuous state; in Co-Simulation the knowns are the \
+                         inputs only",
+                        b.variable.name
+                    ));
+                }
+                _ => {
+                    return Err(format!(
+                        "{F}: {} is not a known (the knowns are seat_acceleration{})",
+                        b.variable.name,
+                        if me { " and the continuous states" } else { "" }
+                    ));
+                }
+            }
+        }
+        let mut targets = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let b =
+                lookup(vr).ok_or(format!("{F}: unknown value reference {vr} in vUnknown_ref"))?;
+            match b.binding {
+                Binding::Output(_) => {}
+                Binding::Derivative(_) if me => {}
+                _ => {
+                    return Err(format!(
+                        "{F}: {} is not an unknown (the unknowns are the outputs{})",
+                        b.variable.name,
+                        if me { " and the state derivatives" } else { "" }
+                    ));
+                }
+            }
+            targets.push(b.binding);
+        }
+        let outputs = self.outputs()?;
+        let sim = self.ensure_simulation()?;
+        let model = sim.model();
+        let n = model.dof();
+        let dx: Vec<f64> = (0..n)
+            .map(|i| d_state[StateVariable::X(i).slot()])
+            .collect();
+        let dv: Vec<f64> = (0..n)
+            .map(|i| d_state[StateVariable::V(i).slot()])
+            .collect();
+        let d_dri = [
+            d_state[StateVariable::DriX.slot()],
+            d_state[StateVariable::DriV.slot()],
+        ];
+        let linear = Outputs::linear_part(model, &dx, &dv, d_input, d_dri[0]);
+        let mut d_acceleration = vec![0.0; n];
+        model.acceleration(&dx, &dv, d_input, &mut d_acceleration);
+        let d_dri_rate = dri_derivative(d_dri, d_input);
+        // DRI_max moves with DRI where the current DRI is the maximum reported.
+        let dri_max_active = outputs.dri >= outputs.dri_max;
+        for (o, binding) in out.iter_mut().zip(targets) {
+            *o = match binding {
+                Binding::Output(crate::outputs::Quantity::DriMax) => {
+                    if dri_max_active {
+                        linear.dri
+                    } else {
+                        0.0
+                    }
+                }
+                Binding::Output(q) => linear.get(q),
+                Binding::Derivative(StateVariable::X(i)) => dv.get(i).copied().unwrap_or(0.0),
+                Binding::Derivative(StateVariable::V(i)) => {
+                    d_acceleration.get(i).copied().unwrap_or(0.0)
+                }
+                Binding::Derivative(StateVariable::DriX) => d_dri_rate[0],
+                Binding::Derivative(StateVariable::DriV) => d_dri_rate[1],
+                _ => unreachable!("checked above"),
+            };
+        }
+        Ok(fmi2OK)
+    }
+
+    /// fmi2GetRealOutputDerivatives (order 1): the exact time derivative of each output at the
+    /// end of the last step, with the input changing at the slope of that step.
+    pub(crate) fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> CallResult {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        self.require_interface(F, false)?;
+        self.require(F, OUTPUT_DERIVATIVE_PHASES)?;
+        let mut quantities = Vec::with_capacity(vrs.len());
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let b = self.bound(vr, &[Kind::Real], F)?;
+            let Binding::Output(q) = b.binding else {
+                return Err(format!("{F}: {} is not an output", b.variable.name));
+            };
+            if order != 1 {
+                return Err(format!(
+                    "{F}: derivative order {order} of {} is not provided \
+                     (maxOutputDerivativeOrder=\"1\")",
+                    b.variable.name
+                ));
+            }
+            quantities.push(q);
+        }
+        let (input, rate) = (self.input, self.last_step_input_rate);
+        let sim = self.ensure_simulation()?;
+        let s = sim.state();
+        let rates = Outputs::rates(sim.model(), &s.x, &s.v, input, rate, s.dri, s.dri_max);
+        for (o, q) in out.iter_mut().zip(quantities) {
+            *o = rates.get(q);
+        }
+        Ok(fmi2OK)
     }
 
     pub(crate) fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
@@ -622,10 +1050,25 @@ impl Instance {
         } else {
             None
         };
+        let states = if bound.iter().any(|b| matches!(b.binding, Binding::State(_))) {
+            Some(self.continuous_states()?)
+        } else {
+            None
+        };
+        let derivatives = if bound
+            .iter()
+            .any(|b| matches!(b.binding, Binding::Derivative(_)))
+        {
+            Some(self.derivatives()?)
+        } else {
+            None
+        };
         for (b, value) in bound.iter().zip(values.iter_mut()) {
             *value = match b.binding {
                 Binding::SeatAcceleration => self.input,
                 Binding::Output(q) => outputs.as_ref().expect("computed above").get(q),
+                Binding::State(s) => states.as_ref().expect("computed above")[s.slot()],
+                Binding::Derivative(s) => derivatives.as_ref().expect("computed above")[s.slot()],
                 other => self.parameters.real(other).expect("a Real parameter"),
             };
         }
@@ -669,8 +1112,13 @@ impl Instance {
                 "{function}: {} is a fixed parameter and cannot be set after initialization",
                 variable.name
             )),
-            _ => Err(format!(
+            Causality::Output => Err(format!(
                 "{function}: {} is an output and cannot be set",
+                variable.name
+            )),
+            _ => Err(format!(
+                "{function}: {} is a calculated local variable and cannot be set (continuous \
+                 states are set with fmi2SetContinuousStates)",
                 variable.name
             )),
         }
@@ -729,7 +1177,15 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> CallResult {
-        self.require("fmi2SetRealInputDerivatives", SET_PHASES)?;
+        self.require_interface("fmi2SetRealInputDerivatives", false)?;
+        self.require(
+            "fmi2SetRealInputDerivatives",
+            &[
+                Phase::Instantiated,
+                Phase::InitializationMode,
+                Phase::StepComplete,
+            ],
+        )?;
         for (&vr, &order) in vrs.iter().zip(orders) {
             let b = self.bound(vr, &[Kind::Real], "fmi2SetRealInputDerivatives")?;
             if b.binding != Binding::SeatAcceleration {
@@ -753,6 +1209,7 @@ impl Instance {
     }
 
     pub(crate) fn do_step(&mut self, current: f64, h: f64) -> CallResult {
+        self.require_interface("fmi2DoStep", false)?;
         self.require("fmi2DoStep", &[Phase::StepComplete])?;
         let sim = &self.simulation.as_ref().expect("built at initialization").1;
         let expected = self.start_time + sim.time();
@@ -795,6 +1252,7 @@ impl Instance {
         sim.advance(h, a_start, a_end)
             .map_err(|e| format!("fmi2DoStep: {e}"))?;
         self.input = a_end;
+        self.last_step_input_rate = self.input_derivative.unwrap_or(0.0);
         self.input_derivative = None;
         self.last_successful_time = self.start_time + sim.time();
         Ok(fmi2OK)
@@ -806,6 +1264,9 @@ impl Instance {
 
     pub(crate) fn snapshot(&self) -> Snapshot {
         Snapshot {
+            fmu_type: self.fmu_type,
+            last_step_input_rate: self.last_step_input_rate,
+            dri_commit: self.dri_commit,
             phase: self.phase,
             parameters: self.parameters.clone(),
             input: self.input,
@@ -822,6 +1283,13 @@ impl Instance {
 
     /// Restores a snapshot; on failure the instance is unchanged.
     pub(crate) fn restore(&mut self, snapshot: &Snapshot) -> CallResult {
+        if snapshot.fmu_type != self.fmu_type {
+            return Err(format!(
+                "the FMU state was taken from an instance of the other interface (fmuType {}), \
+                 this one is fmuType {}",
+                snapshot.fmu_type, self.fmu_type
+            ));
+        }
         if let Some(state) = &snapshot.simulation {
             let reuse = self
                 .simulation
@@ -848,9 +1316,19 @@ impl Instance {
         self.parameters = snapshot.parameters.clone();
         self.input = snapshot.input;
         self.input_derivative = snapshot.input_derivative;
+        self.last_step_input_rate = snapshot.last_step_input_rate;
+        self.dri_commit = snapshot.dri_commit;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.last_successful_time = snapshot.last_successful_time;
         Ok(fmi2OK)
     }
+}
+
+/// Name of state `k` of the state vector.
+fn state_name(k: usize) -> &'static str {
+    super::interface::STATES
+        .get(k)
+        .and_then(|&(vr, _, _)| lookup(vr))
+        .map_or("?", |b| b.variable.name)
 }

@@ -4,7 +4,7 @@
 use std::sync::LazyLock;
 
 use crate::outputs::Quantity;
-use crate::subject::{BODY_NAMES, DISC_NAMES};
+use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_NAMES};
 
 /// Causality of a variable, as in the XML.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -60,11 +60,58 @@ pub struct Variable {
 
 include!(concat!(env!("OUT_DIR"), "/fmi2_interface.rs"));
 
+/// A continuous state of the Model Exchange interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StateVariable {
+    /// `<body>.x`, displacement relative to the seat (m).
+    X(usize),
+    /// `<body>.v`, velocity relative to the seat (m/s).
+    V(usize),
+    /// `DRI.x`, the DRI model's deflection δ (m).
+    DriX,
+    /// `DRI.v`, its rate (m/s).
+    DriV,
+}
+
+/// Length of the continuous state vector: x and v of every body, then the DRI oscillator.
+pub const STATE_COUNT: usize = 2 * BODY_COUNT + 2;
+
+impl StateVariable {
+    /// Position in the state vector (the order of ModelStructure/Derivatives).
+    pub fn slot(self) -> usize {
+        match self {
+            StateVariable::X(i) => i,
+            StateVariable::V(i) => BODY_COUNT + i,
+            StateVariable::DriX => 2 * BODY_COUNT,
+            StateVariable::DriV => 2 * BODY_COUNT + 1,
+        }
+    }
+
+    fn parse(name: &str) -> Option<StateVariable> {
+        match name {
+            "DRI.x" => return Some(StateVariable::DriX),
+            "DRI.v" => return Some(StateVariable::DriV),
+            _ => {}
+        }
+        let (level, what) = name.split_once('.')?;
+        let body = BODY_NAMES.iter().position(|b| *b == level)?;
+        match what {
+            "x" => Some(StateVariable::X(body)),
+            "v" => Some(StateVariable::V(body)),
+            _ => None,
+        }
+    }
+}
+
 /// What a variable means to the core.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Binding {
     SeatAcceleration,
     Output(Quantity),
+    /// A continuous state (Model Exchange; readable in both interfaces).
+    State(StateVariable),
+    /// `der(<state>)`, the time derivative of a continuous state.
+    Derivative(StateVariable),
     /// `<body>.m`
     Mass(usize),
     /// `<disc>.k`
@@ -103,6 +150,15 @@ impl Binding {
         }
         if let Some(q) = Quantity::parse(name) {
             return Some(Binding::Output(q));
+        }
+        if let Some(state) = name
+            .strip_prefix("der(")
+            .and_then(|rest| rest.strip_suffix(')'))
+        {
+            return StateVariable::parse(state).map(Binding::Derivative);
+        }
+        if let Some(state) = StateVariable::parse(name) {
+            return Some(Binding::State(state));
         }
         let (level, what) = name.split_once('.')?;
         match what {
@@ -164,3 +220,33 @@ pub fn enumeration_value(type_name: &str, item: &str) -> Option<i32> {
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)
 }
+
+/// The state vector of the XML (ModelStructure/Derivatives), as core bindings with nominals.
+/// Panics if the XML's order is not the one the FMU computes in ([`StateVariable::slot`]).
+pub static STATE_VECTOR: LazyLock<Vec<(StateVariable, f64)>> = LazyLock::new(|| {
+    let vector: Vec<(StateVariable, f64)> = STATES
+        .iter()
+        .enumerate()
+        .map(|(k, &(state, derivative, nominal))| {
+            let s = lookup(state).map(|b| b.binding);
+            let d = lookup(derivative).map(|b| b.binding);
+            match (s, d) {
+                (Some(Binding::State(s)), Some(Binding::Derivative(d)))
+                    if s == d && s.slot() == k =>
+                {
+                    (s, nominal)
+                }
+                _ => panic!(
+                    "modelDescription.xml: Derivatives entry {k} (value references {state}, \
+                     {derivative}) is not state {k} of the FMU's state vector"
+                ),
+            }
+        })
+        .collect();
+    assert!(
+        vector.is_empty() || vector.len() == STATE_COUNT,
+        "modelDescription.xml declares {} continuous states, the FMU has {STATE_COUNT}",
+        vector.len()
+    );
+    vector
+});

@@ -15,18 +15,25 @@ use crate::simulation::State;
 use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
 
 use super::instance::{Parameters, Phase};
+use super::types::{fmi2CoSimulation, fmi2ModelExchange, fmi2Type};
 
 const MAGIC: &[u8; 8] = b"SPINEFMU";
 /// Bump whenever the payload layout changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Everything an instance needs to continue from a saved point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
+    /// fmi2ModelExchange or fmi2CoSimulation: a state restores only into the same interface.
+    pub fmu_type: fmi2Type,
     pub phase: Phase,
     pub parameters: Parameters,
     pub input: f64,
     pub input_derivative: Option<f64>,
+    /// Input slope of the last fmi2DoStep (Co-Simulation output derivatives).
+    pub last_step_input_rate: f64,
+    /// Model Exchange: last accepted (time, DRI state), for DRI_max.
+    pub dri_commit: (f64, [f64; 2]),
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub last_successful_time: f64,
@@ -118,6 +125,8 @@ fn phase_code(phase: Phase) -> u8 {
         Phase::StepFailed => 3,
         Phase::Terminated => 4,
         Phase::Error => 5,
+        Phase::EventMode => 6,
+        Phase::ContinuousTimeMode => 7,
     }
 }
 
@@ -129,6 +138,8 @@ fn phase_of(code: u8) -> Result<Phase, String> {
         3 => Phase::StepFailed,
         4 => Phase::Terminated,
         5 => Phase::Error,
+        6 => Phase::EventMode,
+        7 => Phase::ContinuousTimeMode,
         _ => return Err(format!("invalid phase {code} in the serialized state")),
     })
 }
@@ -136,6 +147,7 @@ fn phase_of(code: u8) -> Result<Phase, String> {
 impl Snapshot {
     pub fn serialize(&self) -> Vec<u8> {
         let mut p = Writer(Vec::new());
+        p.u8(self.fmu_type as u8);
         p.u8(phase_code(self.phase));
         let params = &self.parameters;
         for &m in &params.subject.masses {
@@ -156,6 +168,10 @@ impl Snapshot {
         p.f64(params.gravity);
         p.f64(self.input);
         p.opt(self.input_derivative);
+        p.f64(self.last_step_input_rate);
+        p.f64(self.dri_commit.0);
+        p.f64(self.dri_commit.1[0]);
+        p.f64(self.dri_commit.1[1]);
         p.f64(self.start_time);
         p.opt(self.stop_time);
         p.f64(self.last_successful_time);
@@ -225,6 +241,11 @@ impl Snapshot {
             return Err("the serialized state is corrupted (checksum mismatch)".into());
         }
 
+        let fmu_type = match r.u8()? {
+            0 => fmi2ModelExchange,
+            1 => fmi2CoSimulation,
+            t => return Err(format!("invalid fmuType {t} in the serialized state")),
+        };
         let phase = phase_of(r.u8()?)?;
         let mut subject = Subject::paper();
         for i in 0..BODY_COUNT {
@@ -248,6 +269,8 @@ impl Snapshot {
         };
         let input = r.f64()?;
         let input_derivative = r.opt("input derivative")?;
+        let last_step_input_rate = r.f64()?;
+        let dri_commit = (r.f64()?, [r.f64()?, r.f64()?]);
         let start_time = r.f64()?;
         let stop_time = r.opt("stop time")?;
         let last_successful_time = r.f64()?;
@@ -275,15 +298,26 @@ impl Snapshot {
         if !r.bytes.is_empty() {
             return Err("the serialized state has trailing bytes".into());
         }
-        let finite = [input, start_time, last_successful_time]
-            .iter()
-            .chain(input_derivative.iter())
-            .chain(stop_time.iter())
-            .all(|v| v.is_finite());
+        let finite = [
+            input,
+            start_time,
+            last_successful_time,
+            last_step_input_rate,
+            dri_commit.0,
+            dri_commit.1[0],
+            dri_commit.1[1],
+        ]
+        .iter()
+        .chain(input_derivative.iter())
+        .chain(stop_time.iter())
+        .all(|v| v.is_finite());
         if !finite {
             return Err("the serialized state holds a non-finite time or input".into());
         }
         Ok(Snapshot {
+            fmu_type,
+            last_step_input_rate,
+            dri_commit,
             phase,
             parameters,
             input,
