@@ -44,6 +44,8 @@ pub struct SpineModel {
     options: ModelOptions,
     /// Masses of the moving bodies (kg).
     mass: Vec<f64>,
+    /// Their reciprocals, for the accelerations on the hot path.
+    inverse_mass: Vec<f64>,
     /// Disc stiffness only (the part β multiplies).
     spine_stiffness: SymmetricTridiagonal,
     stiffness: SymmetricTridiagonal,
@@ -104,6 +106,7 @@ impl SpineModel {
         Ok(Self {
             subject,
             options,
+            inverse_mass: mass.iter().map(|m| 1.0 / m).collect(),
             mass,
             spine_stiffness: spine,
             stiffness,
@@ -160,10 +163,7 @@ impl SpineModel {
     /// First-order form ṡ = A s + B u with s = (x, ẋ).
     pub fn state_space(&self) -> (DMatrix<f64>, DVector<f64>) {
         let n = self.dof();
-        let inv_m = DMatrix::from_diagonal(&DVector::from_iterator(
-            n,
-            self.mass.iter().map(|m| 1.0 / m),
-        ));
+        let inv_m = DMatrix::from_diagonal(&DVector::from_column_slice(&self.inverse_mass));
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n))
@@ -179,8 +179,8 @@ impl SpineModel {
     pub fn acceleration(&self, x: &[f64], v: &[f64], u: f64, out: &mut [f64]) {
         self.stiffness.mul_vec(x, out);
         self.damping.mul_vec_add(v, out);
-        for (a, m) in out.iter_mut().zip(&self.mass) {
-            *a = -*a / m - u;
+        for (a, inverse_m) in out.iter_mut().zip(&self.inverse_mass) {
+            *a = -*a * inverse_m - u;
         }
     }
 

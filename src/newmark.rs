@@ -39,17 +39,63 @@ impl NewmarkParameters {
     }
 }
 
-/// Effective stiffness K + γ/(βh) C + 1/(βh²) M, factored for one step size.
+/// Everything that depends on the step size h: Newmark's constants (Bathe's a₀…a₇) and the
+/// effective stiffness K + a₁ C + a₀ M, factored once.
 #[derive(Debug, Clone)]
-struct Factored {
+struct StepSize {
     step: f64,
     factor: TridiagonalFactor,
+    /// 1/(βh²)
+    a0: f64,
+    /// γ/(βh)
+    a1: f64,
+    /// 1/(βh)
+    a2: f64,
+    /// 1/(2β) − 1
+    a3: f64,
+    /// γ/β − 1
+    a4: f64,
+    /// h (γ/(2β) − 1)
+    a5: f64,
+    /// h (1 − γ)
+    a6: f64,
+    /// h γ
+    a7: f64,
+}
+
+impl StepSize {
+    fn new(
+        model: &SpineModel,
+        NewmarkParameters { gamma, beta }: NewmarkParameters,
+        h: f64,
+    ) -> Self {
+        let a0 = 1.0 / (beta * h * h);
+        let a1 = gamma / (beta * h);
+        let factor = model
+            .stiffness()
+            .plus_scaled(model.damping(), a1)
+            .plus_scaled_diagonal(model.masses(), a0)
+            .factor()
+            .expect("K + γ/(βh)C + M/(βh²) is positive definite for valid data");
+        Self {
+            step: h,
+            factor,
+            a0,
+            a1,
+            a2: 1.0 / (beta * h),
+            a3: 0.5 / beta - 1.0,
+            a4: gamma / beta - 1.0,
+            a5: h * (0.5 * gamma / beta - 1.0),
+            a6: h * (1.0 - gamma),
+            a7: h * gamma,
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
 pub struct NewmarkIntegrator {
     parameters: NewmarkParameters,
-    factored: Option<Factored>,
+    step_size: Option<StepSize>,
     acceleration: Vec<f64>,
     predictor: Vec<f64>,
     rhs: Vec<f64>,
@@ -60,7 +106,7 @@ impl NewmarkIntegrator {
         parameters.validate()?;
         Ok(Self {
             parameters,
-            factored: None,
+            step_size: None,
             acceleration: vec![0.0; dof],
             predictor: vec![0.0; dof],
             rhs: vec![0.0; dof],
@@ -69,22 +115,6 @@ impl NewmarkIntegrator {
 
     pub fn parameters(&self) -> NewmarkParameters {
         self.parameters
-    }
-
-    fn factor_for(&mut self, model: &SpineModel, h: f64) -> &TridiagonalFactor {
-        let stale = self.factored.as_ref().is_none_or(|f| f.step != h);
-        if stale {
-            let NewmarkParameters { gamma, beta } = self.parameters;
-            let effective = model
-                .stiffness()
-                .plus_scaled(model.damping(), gamma / (beta * h))
-                .plus_scaled_diagonal(model.masses(), 1.0 / (beta * h * h));
-            let factor = effective
-                .factor()
-                .expect("K + γ/(βh)C + M/(βh²) is positive definite for valid data");
-            self.factored = Some(Factored { step: h, factor });
-        }
-        &self.factored.as_ref().expect("just factored").factor
     }
 
     /// One step of length `h` with excitation u going from `u_start` to `u_end`. The starting
@@ -98,29 +128,24 @@ impl NewmarkIntegrator {
         u_start: f64,
         u_end: f64,
     ) {
-        let NewmarkParameters { gamma, beta } = self.parameters;
+        if self.step_size.as_ref().is_none_or(|s| s.step != h) {
+            self.step_size = Some(StepSize::new(model, self.parameters, h));
+        }
+        let c = self.step_size.as_ref().expect("just set");
         model.acceleration(x, v, u_start, &mut self.acceleration);
-        // Velocity-like combination multiplying C, and the one multiplying M.
         for i in 0..x.len() {
-            self.predictor[i] = gamma / (beta * h) * x[i]
-                + (gamma / beta - 1.0) * v[i]
-                + h * (gamma / (2.0 * beta) - 1.0) * self.acceleration[i];
+            self.predictor[i] = c.a1 * x[i] + c.a4 * v[i] + c.a5 * self.acceleration[i];
         }
         model.damping().mul_vec(&self.predictor, &mut self.rhs);
         for (i, m) in model.masses().iter().enumerate() {
-            self.rhs[i] += m
-                * (-u_end
-                    + x[i] / (beta * h * h)
-                    + v[i] / (beta * h)
-                    + (0.5 / beta - 1.0) * self.acceleration[i]);
+            self.rhs[i] += m * (c.a0 * x[i] + c.a2 * v[i] + c.a3 * self.acceleration[i] - u_end);
         }
         let mut next_x = std::mem::take(&mut self.rhs);
-        self.factor_for(model, h).solve_in_place(&mut next_x);
+        c.factor.solve_in_place(&mut next_x);
         for i in 0..x.len() {
-            let a0 = self.acceleration[i];
-            let a1 =
-                (next_x[i] - x[i]) / (beta * h * h) - v[i] / (beta * h) - (0.5 / beta - 1.0) * a0;
-            v[i] += h * ((1.0 - gamma) * a0 + gamma * a1);
+            let a_start = self.acceleration[i];
+            let a_end = c.a0 * (next_x[i] - x[i]) - c.a2 * v[i] - c.a3 * a_start;
+            v[i] += c.a6 * a_start + c.a7 * a_end;
         }
         x.copy_from_slice(&next_x);
         self.rhs = next_x;

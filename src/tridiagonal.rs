@@ -96,7 +96,7 @@ impl SymmetricTridiagonal {
             pivots.push(pivot);
         }
         Some(TridiagonalFactor {
-            pivots,
+            inverse_pivots: pivots.iter().map(|p| 1.0 / p).collect(),
             multipliers,
         })
     }
@@ -105,19 +105,20 @@ impl SymmetricTridiagonal {
 /// A = L D Lᵀ with unit lower bidiagonal L.
 #[derive(Debug, Clone)]
 pub struct TridiagonalFactor {
-    pivots: Vec<f64>,
+    /// 1/D, so that a solve multiplies instead of dividing.
+    inverse_pivots: Vec<f64>,
     multipliers: Vec<f64>,
 }
 
 impl TridiagonalFactor {
     /// Solves A x = b in place.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let n = self.pivots.len();
+        let n = self.inverse_pivots.len();
         for i in 1..n {
             b[i] -= self.multipliers[i - 1] * b[i - 1];
         }
-        for (value, pivot) in b.iter_mut().zip(&self.pivots) {
-            *value /= pivot;
+        for (value, inverse) in b.iter_mut().zip(&self.inverse_pivots) {
+            *value *= inverse;
         }
         for i in (0..n - 1).rev() {
             b[i] -= self.multipliers[i] * b[i + 1];
