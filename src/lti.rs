@@ -40,10 +40,6 @@ impl Discretization {
         }
     }
 
-    pub fn step(&self) -> f64 {
-        self.step
-    }
-
     /// `next = Φ state + (Γ₁ − Γ₂) u_start + Γ₂ u_end`
     pub fn apply(&self, state: &DVector<f64>, u_start: f64, u_end: f64, next: &mut DVector<f64>) {
         next.gemv(1.0, &self.phi, state, 0.0);

@@ -46,8 +46,6 @@ pub struct SpineModel {
     mass: Vec<f64>,
     /// Their reciprocals, for the accelerations on the hot path.
     inverse_mass: Vec<f64>,
-    /// Disc stiffness only (the part β multiplies).
-    spine_stiffness: SymmetricTridiagonal,
     stiffness: SymmetricTridiagonal,
     damping: SymmetricTridiagonal,
 }
@@ -84,6 +82,7 @@ impl SpineModel {
             DISC_COUNT
         };
         let mass = subject.masses[..n].to_vec();
+        // The discs alone: the part of K that β multiplies.
         let mut spine = SymmetricTridiagonal {
             diagonal: vec![0.0; n],
             off_diagonal: vec![0.0; n - 1],
@@ -95,10 +94,10 @@ impl SpineModel {
                 spine.off_diagonal[j] = -k;
             }
         }
-        let mut stiffness = spine.clone();
         let mut damping = spine
             .scaled(subject.beta)
             .plus_scaled_diagonal(&mass, subject.alpha);
+        let mut stiffness = spine;
         if let Some(c) = options.cushion {
             stiffness.diagonal[n - 1] += c.stiffness;
             damping.diagonal[n - 1] += c.damping;
@@ -108,7 +107,6 @@ impl SpineModel {
             options,
             inverse_mass: mass.iter().map(|m| 1.0 / m).collect(),
             mass,
-            spine_stiffness: spine,
             stiffness,
             damping,
         })
@@ -142,10 +140,6 @@ impl SpineModel {
 
     pub fn damping(&self) -> &SymmetricTridiagonal {
         &self.damping
-    }
-
-    pub fn spine_stiffness(&self) -> &SymmetricTridiagonal {
-        &self.spine_stiffness
     }
 
     pub fn mass_matrix(&self) -> DMatrix<f64> {
