@@ -1,7 +1,7 @@
 //! The packaged FMU (target/fmu/SpineEjection.fmu) through a real importer, the `fmi` crate:
 //! it unzips the archive, reads modelDescription.xml with fmi-schema and loads the shared
-//! library from binaries/linux64. The FMU is built with `cargo run --release -p packaging` when
-//! it is absent or older than the sources.
+//! library from binaries/linux64; both Co-Simulation and Model Exchange. The FMU is built with
+//! `cargo run --release -p packaging` when it is absent or older than the sources.
 
 mod fmi_support;
 
@@ -210,4 +210,87 @@ fn importer_sees_invalid_parameters_fail_initialization() {
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     assert_eq!(run(&mut inst, 0, 50), core_held(50));
+}
+
+/// Model Exchange through the importer, integrated by a classical Runge–Kutta loop written here
+/// (an importer's own solver), against the core's exact solution of the same ramp.
+#[test]
+fn model_exchange_through_the_importer_integrates_to_the_exact_solution() {
+    use fmi::fmi2::instance::ModelExchange;
+
+    let import = import();
+    let mut inst = import
+        .instantiate_me("me", false, false)
+        .expect("instantiates for Model Exchange");
+    let input = vr("seat_acceleration");
+    let n = spine_ejection::fmi2::interface::STATE_VECTOR.len();
+    inst.setup_experiment(None, 0.0, Some(0.25)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut flags = fmi::EventFlags::default();
+    inst.new_discrete_states(&mut flags).unwrap();
+    inst.enter_continuous_time_mode().unwrap();
+
+    let pulse = paper_pulse();
+    let mut x = vec![0.0; n];
+    inst.get_continuous_states(&mut x).unwrap();
+    let mut derivative = |t: f64, x: &[f64]| {
+        inst.set_time(t).unwrap();
+        inst.set_real(&[input], &[pulse.left_value(t)]).unwrap();
+        inst.set_continuous_states(x).unwrap();
+        let mut dx = vec![0.0; x.len()];
+        inst.get_derivatives(&mut dx).unwrap();
+        dx
+    };
+    // RK4 at 20 µs: inside its stability limit for the stiffest disc mode (|λh| ≈ 0.8 < 2.78).
+    let h: f64 = 2e-5;
+    let steps = (0.25 / h).round() as usize;
+    let mut core = Simulation::new(SpineModel::paper(), Solver::Exact).unwrap();
+    let mut worst: f64 = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let k1 = derivative(t, &x);
+        let stage = |k: &[f64], c: f64| {
+            x.iter()
+                .zip(k)
+                .map(|(x, k)| x + c * h * k)
+                .collect::<Vec<_>>()
+        };
+        let k2 = derivative(t + h / 2.0, &stage(&k1, 0.5));
+        let k3 = derivative(t + h / 2.0, &stage(&k2, 0.5));
+        let k4 = derivative(t + h, &stage(&k3, 1.0));
+        for i in 0..n {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        core.advance(h, pulse.right_value(t), pulse.left_value(t + h))
+            .unwrap();
+        // Compare the body states (relative displacement and velocity) with the core every 10 ms.
+        if (k + 1) % 500 == 0 {
+            let state = core.state();
+            let scale = state.x.iter().map(|v| v.abs()).fold(1e-12, f64::max);
+            let velocity_scale = state.v.iter().map(|v| v.abs()).fold(1e-12, f64::max);
+            for i in 0..state.x.len() {
+                worst = worst.max((x[i] - state.x[i]).abs() / scale);
+                worst = worst.max((x[26 + i] - state.v[i]).abs() / velocity_scale);
+            }
+        }
+    }
+    assert!(worst < 1e-8, "largest relative state difference {worst:e}");
+    // The outputs the importer reads at the end agree with the core's too.
+    derivative(0.25, &x);
+    let outputs = output_vrs();
+    let mut values = vec![0.0; outputs.len()];
+    inst.get_real(&outputs, &mut values).unwrap();
+    let expected = core.outputs(pulse.left_value(0.25));
+    for (q, value) in Quantity::all(true).iter().zip(&values) {
+        if *q == Quantity::DriMax {
+            continue; // in Model Exchange, the maximum over the accepted steps only
+        }
+        let e = expected.get(*q);
+        assert!(
+            (value - e).abs() <= 1e-7 * e.abs().max(1e-3),
+            "{}: {value} vs {e}",
+            q.name()
+        );
+    }
 }
