@@ -214,3 +214,151 @@ def ramp_steps(interval: float, stop: float = 0.5, height: float = 2.0,
             steps.append((t1 - t0, right, left))
             seen.append(left)
     return steps, seen
+
+
+# --- The spine on a seat of finite mass: the coupled seat/occupant system, solved as one. ---
+
+@dataclass
+class Catapult:
+    """A catapult force on the seat, F(t) in N, linear between the knots (t, F) and constant
+    (the last knot's value) after them."""
+    knots: list
+
+    def force(self, t):
+        times, values = zip(*self.knots)
+        return np.interp(t, times, values)
+
+    def impulse(self, t: float) -> float:
+        """The integral of F from 0 to t (exact: F is piecewise linear)."""
+        times = [k[0] for k in self.knots if k[0] < t] + [t]
+        values = [self.force(s) for s in times]
+        return float(np.trapezoid(values, times)) if hasattr(np, "trapezoid") \
+            else float(np.trapz(values, times))
+
+
+class CoupledSeat:
+    """A rigid seat of mass m_s on rails, pushed by F(t), with the occupant strapped to it.
+
+    The seat's acceleration a is no longer prescribed: m_s a = F - F_seat, F_seat being the
+    force of the seat on the occupant. Along the load path (MODEL.md; the FMU's definition),
+    with the rigid seat,
+
+        F_seat = F_25 - alpha sum_i m_i v_i + m_26 a = c.z + m_26 a,
+        F_25 = k_25 (delta_25 + beta delta_25'),  delta_25 = -x_25,
+
+    so c.z = -k_25 (x_25 + beta v_25) - alpha sum m_i v_i, and eliminating a,
+
+        a = (F - c.z) / (m_s + m_26),
+        z' = A z + B a = (A - B c^T / (m_s + m_26)) z + B F / (m_s + m_26).
+
+    The state w = (x_1..25, v_1..25, delta, delta', s, v_s) (spine relative to the seat, the DRI
+    oscillator driven by a, the seat's position and velocity) obeys w' = A_w w + B_w F, linear
+    and time-invariant; with F linear over a step the step is exact through the matrix
+    exponential of the system augmented with (F, F'). Gravity off, rigid seat (as in the paper).
+    """
+
+    def __init__(self, seat_mass: float, subject: Subject | None = None):
+        s = subject or Subject()
+        if s.cushion or s.gravity:
+            raise ValueError("the coupled reference is for the rigid seat without gravity")
+        self.spine = SpineModel(s)
+        self.seat_mass = seat_mass
+        n = self.n = 25
+        masses = np.array(s.masses[:n])
+        self.masses = masses
+        self.pelvis_mass = s.masses[25]
+        k25 = s.stiffnesses[24]
+        c = np.zeros(2 * n)
+        c[n - 1] = -k25
+        c[2 * n - 1] = -s.beta * k25
+        c[n:] -= s.alpha * masses
+        self.c = c
+        self.inertia = seat_mass + self.pelvis_mass  # what a sees through the loop
+        size = self.size = 2 * n + 4
+        a_row = np.zeros(size)  # a = a_row . w + F / inertia
+        a_row[:2 * n] = -c / self.inertia
+        self.a_row = a_row
+        A = np.zeros((size, size))
+        B = np.zeros(size)
+        A[:2 * n, :] = np.outer(self.spine.B, a_row)
+        A[:2 * n, :2 * n] += self.spine.A
+        B[:2 * n] = self.spine.B / self.inertia
+        d = 2 * n  # DRI: delta'' = -w^2 delta - 2 zeta w delta' + a
+        A[d, d + 1] = 1.0
+        A[d + 1, d] = -DRI_OMEGA ** 2
+        A[d + 1, d + 1] = -2 * DRI_ZETA * DRI_OMEGA
+        A[d + 1, :] += a_row
+        B[d + 1] = 1.0 / self.inertia
+        A[d + 2, d + 3] = 1.0  # s' = v_s, v_s' = a
+        A[d + 3, :] += a_row
+        B[d + 3] = 1.0 / self.inertia
+        self.A, self.B = A, B
+        self._cache: dict[float, np.ndarray] = {}
+
+    def transition(self, h: float) -> np.ndarray:
+        if h not in self._cache:
+            aug = np.zeros((self.size + 2, self.size + 2))
+            aug[:self.size, :self.size] = self.A
+            aug[:self.size, self.size] = self.B
+            aug[self.size, self.size + 1] = 1.0
+            self._cache[h] = expm(h * aug)
+        return self._cache[h]
+
+    def step(self, w, h: float, f0: float, f1: float) -> np.ndarray:
+        return (self.transition(h) @ np.concatenate([w, [f0, (f1 - f0) / h]]))[:self.size]
+
+    def acceleration(self, w, force: float) -> float:
+        return float(self.a_row @ w + force / self.inertia)
+
+    def sample(self, w, force: float) -> dict:
+        n = self.n
+        a = self.acceleration(w, force)
+        x, v = w[:n], w[n:2 * n]
+        return {
+            "seat_acceleration": a,
+            "seat_force": float(self.c @ w[:2 * n] + self.pelvis_mass * a),
+            "L5_S1.compression": -x[n - 1],
+            "DRI": DRI_OMEGA ** 2 * w[2 * n] / G,
+            "seat_position": w[2 * n + 2],
+            "seat_velocity": w[2 * n + 3],
+            # Of the seat and the occupant, absolute: m_s v_s + sum m_i (v_i + v_s) + m_26 v_s.
+            "momentum": float(self.seat_mass * w[2 * n + 3] + self.masses @ (v + w[2 * n + 3])
+                              + self.pelvis_mass * w[2 * n + 3]),
+        }
+
+    def simulate(self, catapult: Catapult, h: float, stop: float) -> dict:
+        """From rest, in steps of h (the catapult's knots must lie on the grid): every sample's
+        quantities, plus DRI_max, the continuous-time maximum of DRI (refined inside each step
+        where delta' turns negative, by Brent's method on the exact solution)."""
+        steps = round(stop / h)
+        for t_knot, _ in catapult.knots:
+            if abs(t_knot / h - round(t_knot / h)) > 1e-9:
+                raise ValueError(f"knot {t_knot} is not on the grid of {h}")
+        times = np.arange(steps + 1) * h
+        forces = catapult.force(times)
+        w = np.zeros(self.size)
+        states = [w]
+        for k in range(steps):
+            w = self.step(w, h, forces[k], forces[k + 1])
+            states.append(w)
+        rows = [self.sample(w, f) for w, f in zip(states, forces)]
+        out = {name: np.array([r[name] for r in rows]) for name in rows[0]}
+        out["time"] = times
+        out["force"] = forces
+        out["impulse"] = np.array([catapult.impulse(t) for t in times])
+        d = 2 * self.n
+        peak = max(0.0, float(np.max(out["DRI"])))
+        for k in range(steps):
+            if states[k][d + 1] > 0.0 >= states[k + 1][d + 1]:
+                def rate(tau, k=k):
+                    if tau <= 0.0:
+                        return states[k][d + 1]
+                    return self.step(states[k], tau, forces[k],
+                                     forces[k] + (forces[k + 1] - forces[k]) * tau / h)[d + 1]
+                tau = brentq(rate, 0.0, h, xtol=1e-15, rtol=1e-15)
+                at = self.step(states[k], tau, forces[k],
+                               forces[k] + (forces[k + 1] - forces[k]) * tau / h)
+                peak = max(peak, DRI_OMEGA ** 2 * at[d] / G)
+        out["DRI_max"] = peak
+        out["states"] = np.array(states)
+        return out
