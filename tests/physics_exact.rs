@@ -105,6 +105,34 @@ fn one_degree_of_freedom_matches_the_closed_form() {
 }
 
 #[test]
+fn a_held_input_matches_the_closed_form_step_response() {
+    // q̈ + 2ζωq̇ + ω²q = c from rest: q = c/ω² [1 − e^(−ζωt)(cos ω_d t + ζω/ω_d sin ω_d t)].
+    let (a, b) = dri_state_space();
+    let mut integrator = ExactIntegrator::new(a, b);
+    let c = 150.0;
+    let omega_d = DRI_OMEGA * (1.0 - DRI_ZETA * DRI_ZETA).sqrt();
+    for step in [1e-5, 2e-3, 0.05] {
+        let mut state = DVector::zeros(2);
+        let steps = (0.3 / step) as usize;
+        for _ in 0..steps {
+            integrator.advance(&mut state, step, c, c);
+        }
+        let t = steps as f64 * step;
+        let decay = (-DRI_ZETA * DRI_OMEGA * t).exp();
+        let exact = c / (DRI_OMEGA * DRI_OMEGA)
+            * (1.0
+                - decay
+                    * ((omega_d * t).cos() + DRI_ZETA * DRI_OMEGA / omega_d * (omega_d * t).sin()));
+        let error = (state[0] - exact).abs() / exact.abs();
+        assert!(
+            error < 1e-10,
+            "step {step}: {} vs {exact}: {error:e}",
+            state[0]
+        );
+    }
+}
+
+#[test]
 fn spine_matches_modal_superposition_of_closed_forms() {
     // Rayleigh damping is classical, so each undamped mode is an independent oscillator.
     let model = SpineModel::paper();
