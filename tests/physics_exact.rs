@@ -81,20 +81,23 @@ fn damped_ramp_response(omega: f64, zeta: f64, c: f64, t: f64) -> f64 {
         + (-zeta * omega * t).exp() * (c1 * (omega_d * t).cos() + c2 * (omega_d * t).sin())
 }
 
-#[test]
-fn one_degree_of_freedom_matches_the_closed_form() {
+/// Runs the DRI oscillator exactly from rest for about 0.3 s at each step size with the input
+/// `input(t)`, linear over each step, and checks δ against `closed_form(t)` to 1e-10 relative.
+fn check_oscillator_against(
+    input: impl Fn(f64) -> f64,
+    closed_form: impl Fn(f64) -> f64,
+    step_sizes: &[f64],
+) {
     let (a, b) = dri_state_space();
     let mut integrator = ExactIntegrator::new(a, b);
-    let rate = 768.0;
-    for step in [1e-6, 1e-3, 0.037] {
+    for &step in step_sizes {
         let mut state = DVector::zeros(2);
-        let mut t = 0.0;
         let steps = (0.3 / step) as usize;
-        for _ in 0..steps {
-            integrator.advance(&mut state, step, rate * t, rate * (t + step));
-            t += step;
+        for k in 0..steps {
+            let t = k as f64 * step;
+            integrator.advance(&mut state, step, input(t), input(t + step));
         }
-        let exact = damped_ramp_response(DRI_OMEGA, DRI_ZETA, rate, t);
+        let exact = closed_form(steps as f64 * step);
         let error = (state[0] - exact).abs() / exact.abs();
         assert!(
             error < 1e-10,
@@ -105,31 +108,27 @@ fn one_degree_of_freedom_matches_the_closed_form() {
 }
 
 #[test]
+fn one_degree_of_freedom_matches_the_closed_form() {
+    let rate = 768.0;
+    check_oscillator_against(
+        |t| rate * t,
+        |t| damped_ramp_response(DRI_OMEGA, DRI_ZETA, rate, t),
+        &[1e-6, 1e-3, 0.037],
+    );
+}
+
+#[test]
 fn a_held_input_matches_the_closed_form_step_response() {
     // q̈ + 2ζωq̇ + ω²q = c from rest: q = c/ω² [1 − e^(−ζωt)(cos ω_d t + ζω/ω_d sin ω_d t)].
-    let (a, b) = dri_state_space();
-    let mut integrator = ExactIntegrator::new(a, b);
     let c = 150.0;
     let omega_d = DRI_OMEGA * (1.0 - DRI_ZETA * DRI_ZETA).sqrt();
-    for step in [1e-5, 2e-3, 0.05] {
-        let mut state = DVector::zeros(2);
-        let steps = (0.3 / step) as usize;
-        for _ in 0..steps {
-            integrator.advance(&mut state, step, c, c);
-        }
-        let t = steps as f64 * step;
+    let step_response = |t: f64| {
         let decay = (-DRI_ZETA * DRI_OMEGA * t).exp();
-        let exact = c / (DRI_OMEGA * DRI_OMEGA)
-            * (1.0
-                - decay
-                    * ((omega_d * t).cos() + DRI_ZETA * DRI_OMEGA / omega_d * (omega_d * t).sin()));
-        let error = (state[0] - exact).abs() / exact.abs();
-        assert!(
-            error < 1e-10,
-            "step {step}: {} vs {exact}: {error:e}",
-            state[0]
-        );
-    }
+        let oscillation =
+            (omega_d * t).cos() + DRI_ZETA * DRI_OMEGA / omega_d * (omega_d * t).sin();
+        c / (DRI_OMEGA * DRI_OMEGA) * (1.0 - decay * oscillation)
+    };
+    check_oscillator_against(|_| c, step_response, &[1e-5, 2e-3, 0.05]);
 }
 
 #[test]
