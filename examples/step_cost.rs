@@ -1,12 +1,10 @@
 //! Runs `count` repetitions of one operation, for instruction counting under callgrind
 //! (`benches/instructions.sh`): `step_cost gemv|exact|newmark COUNT`.
 
-use std::hint::black_box;
+#[path = "../benches/support/step_operations.rs"]
+mod step_operations;
 
-use nalgebra::{DMatrix, DVector};
-use spine_ejection::SpineModel;
-use spine_ejection::lti::ExactIntegrator;
-use spine_ejection::newmark::{NewmarkIntegrator, NewmarkParameters};
+use step_operations::StepOperations;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -16,45 +14,17 @@ fn main() {
         std::process::exit(2);
     };
     let count: usize = count;
-    let model = SpineModel::paper();
-    let n = model.dof();
-    match operation.as_str() {
-        "gemv" => {
-            let matrix = DMatrix::from_fn(2 * n, 2 * n, |i, j| ((i * 7 + j * 3) % 11) as f64 * 0.1);
-            let vector = DVector::from_element(2 * n, 0.5);
-            let mut product = DVector::zeros(2 * n);
-            for _ in 0..count {
-                product.gemv(1.0, black_box(&matrix), black_box(&vector), 0.0);
-            }
-            black_box(product);
-        }
-        "exact" => {
-            let (a, b) = model.state_space();
-            let mut integrator = ExactIntegrator::new(a, b);
-            let mut state = DVector::zeros(2 * n);
-            for _ in 0..count {
-                integrator.advance(black_box(&mut state), 1e-3, 100.0, 100.8);
-            }
-            black_box(state);
-        }
-        "newmark" => {
-            let mut integrator = NewmarkIntegrator::new(NewmarkParameters::default(), n).unwrap();
-            let (mut x, mut v) = (vec![0.0; n], vec![0.0; n]);
-            for _ in 0..count {
-                integrator.advance(
-                    &model,
-                    black_box(&mut x),
-                    black_box(&mut v),
-                    1e-3,
-                    100.0,
-                    100.8,
-                );
-            }
-            black_box((x, v));
-        }
+    let mut operations = StepOperations::new();
+    let step: fn(&mut StepOperations) = match operation.as_str() {
+        "gemv" => StepOperations::dense_product,
+        "exact" => StepOperations::exact_step,
+        "newmark" => StepOperations::newmark_step,
         other => {
             eprintln!("unknown operation {other}");
             std::process::exit(2);
         }
+    };
+    for _ in 0..count {
+        step(&mut operations);
     }
 }
