@@ -41,6 +41,8 @@ pub struct DriModel {
     integrator: ExactIntegrator,
     a: DMatrix<f64>,
     b: DVector<f64>,
+    /// The state as a vector for the integrator, kept to spare an allocation per step.
+    vector: DVector<f64>,
 }
 
 impl Default for DriModel {
@@ -50,6 +52,7 @@ impl Default for DriModel {
             integrator: ExactIntegrator::new(a.clone(), b.clone()),
             a,
             b,
+            vector: DVector::zeros(2),
         }
     }
 }
@@ -58,11 +61,19 @@ impl DriModel {
     /// Advances (δ, δ̇) by `h` with the seat acceleration linear from `a_start` to `a_end`, and
     /// returns the largest DRI reached during the step, ends included.
     pub fn advance(&mut self, state: &mut [f64; 2], h: f64, a_start: f64, a_end: f64) -> f64 {
-        let start = DVector::from_column_slice(state);
-        let mut end = start.clone();
-        self.integrator.advance(&mut end, h, a_start, a_end);
-        *state = [end[0], end[1]];
-        let mut peak = dri_of(start[0]).max(dri_of(end[0]));
+        let start_values = *state;
+        self.vector.copy_from_slice(state);
+        self.integrator.advance(&mut self.vector, h, a_start, a_end);
+        *state = [self.vector[0], self.vector[1]];
+        let mut peak = dri_of(start_values[0]).max(dri_of(state[0]));
+        let stretches = (h / search_stretch()).ceil().max(1.0) as usize;
+        // A stretch holds at most one turning point of δ: within a single one, only a downward
+        // zero of δ̇ hides a peak, and the common step has none.
+        if stretches == 1 && !(start_values[1] > 0.0 && state[1] < 0.0) {
+            return peak;
+        }
+        let start = DVector::from_column_slice(&start_values);
+        let end = DVector::from_column_slice(state);
         // δ inside the step, at τ from its start.
         let inside = |tau: f64| {
             let mut s = DVector::zeros(2);
@@ -74,7 +85,6 @@ impl DriModel {
             );
             s
         };
-        let stretches = (h / search_stretch()).ceil().max(1.0) as usize;
         let mut before = (0.0, start.clone());
         for k in 1..=stretches {
             let tau = h * k as f64 / stretches as f64;
