@@ -20,6 +20,7 @@ pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
 pub mod interface;
+pub mod lanes;
 pub mod limits;
 pub mod lti;
 pub mod modal;
@@ -27,6 +28,7 @@ pub mod model;
 pub mod newmark;
 pub mod outputs;
 pub mod parameter;
+pub mod peaks;
 pub mod pulse;
 pub mod simulation;
 pub mod study;

@@ -145,12 +145,34 @@ fn relative_miss(got: &DVector<f64>, expected: &DVector<f64>) -> f64 {
     }
 }
 
-/// Whether two step sizes differ by rounding only: an importer's t₁ − t₀ carries the rounding
-/// of t (an ulp of 0.5 s is 10⁻¹³ of a 1 ms step), so "equal" means within 10⁻¹² of the step.
-/// Sharing one discretisation then moves the state by 10⁻¹² of one step's change, far below the
-/// solver's own accuracy, and every importer gets the same numbers for the same grid.
+/// Which discretisation a step size `h` shares: `h` rounded to 40 significant bits (as bits),
+/// equal for step sizes within 2⁻⁴¹ (4.5·10⁻¹³) of each other unless a rounding boundary lies
+/// between them. An importer's t₁ − t₀ carries the rounding of t (an ulp of 0.5 s is 10⁻¹³ of
+/// a 1 ms step), so step sizes that differ by rounding share one discretisation, and which one
+/// depends on `h` alone, never on the steps taken before: a run gives the same bits whatever
+/// ran before it on the same simulation.
+pub fn step_key(h: f64) -> u64 {
+    const DROPPED_BITS: u32 = 52 - 40;
+    let half = 1u64 << (DROPPED_BITS - 1);
+    (h.to_bits() + half) & !((1u64 << DROPPED_BITS) - 1)
+}
+
+/// The step size the discretisation of `h`'s [`step_key`] is computed for: of the step sizes
+/// sharing it, the one with the fewest significant decimal digits. So a nominal step such as
+/// 1e-3 is taken exactly, and the rounded variants of it share its discretisation (a shared
+/// step moves the state by 10⁻¹² of one step's change at most, far below the solver's own
+/// accuracy). Costs a few microseconds: for a discretisation that is about to be computed.
+pub fn shared_step(h: f64) -> f64 {
+    let key = step_key(h);
+    (1..17)
+        .filter_map(|digits| format!("{h:.*e}", digits - 1).parse::<f64>().ok())
+        .find(|&short| step_key(short) == key)
+        .unwrap_or(h)
+}
+
+/// Whether two step sizes share one discretisation ([`step_key`]).
 pub fn same_step(a: f64, b: f64) -> bool {
-    (a - b).abs() <= STEP_SHARING_TOLERANCE * a.abs().max(b.abs())
+    step_key(a) == step_key(b)
 }
 
 /// Relative difference below which two step sizes share one discretisation.
@@ -172,7 +194,7 @@ pub struct StepCache<T> {
 
 #[derive(Debug, Clone)]
 struct CacheEntry<T> {
-    step: f64,
+    key: u64,
     uses: u64,
     inserted: u64,
     value: Arc<T>,
@@ -188,17 +210,19 @@ impl<T> Default for StepCache<T> {
 }
 
 impl<T> StepCache<T> {
-    /// The entry for `step` (within rounding), made by `make` on a miss.
+    /// The entry for `step` (within rounding), made by `make` on a miss for the step size
+    /// [`shared_step`] gives.
     pub fn get_or_try_insert(
         &mut self,
         step: f64,
-        make: impl FnOnce() -> Result<T, Error>,
+        make: impl FnOnce(f64) -> Result<T, Error>,
     ) -> Result<&Arc<T>, Error> {
-        if let Some(i) = self.entries.iter().position(|e| same_step(e.step, step)) {
+        let key = step_key(step);
+        if let Some(i) = self.entries.iter().position(|e| e.key == key) {
             self.entries[i].uses += 1;
             return Ok(&self.entries[i].value);
         }
-        let value = Arc::new(make()?);
+        let value = Arc::new(make(shared_step(step))?);
         if self.entries.len() == CACHED_STEP_SIZES {
             let least = (0..self.entries.len())
                 .min_by_key(|&i| {
@@ -210,7 +234,7 @@ impl<T> StepCache<T> {
         }
         self.insertions += 1;
         self.entries.push(CacheEntry {
-            step,
+            key,
             uses: 1,
             inserted: self.insertions,
             value,
@@ -267,7 +291,7 @@ impl ExactIntegrator {
         let (a, b, invariants) = (&self.a, &self.b, &self.invariants);
         let d = self
             .cache
-            .get_or_try_insert(step, || Discretization::new(a, b, step, invariants))?;
+            .get_or_try_insert(step, |h| Discretization::new(a, b, h, invariants))?;
         d.apply(state, u_start, u_end, &mut self.scratch);
         if !self.scratch.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(
@@ -303,7 +327,7 @@ mod tests {
         for round in 0..10 {
             for k in 0..CACHED_STEP_SIZES + 1 {
                 cache
-                    .get_or_try_insert(1e-3 * (1.0 + k as f64), || {
+                    .get_or_try_insert(1e-3 * (1.0 + k as f64), |_| {
                         made += 1;
                         Ok(k)
                     })

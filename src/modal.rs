@@ -31,9 +31,11 @@ use multiversion::target::target_cfg_f;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
+use crate::lanes::{LANES, Lanes, Real, each_index};
 use crate::lti::{Discretization, Invariants, SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::SpineModel;
 use crate::newmark::{Constants, NewmarkParameters, substep_count};
+use crate::pulse::Piece;
 use crate::subject::BODY_COUNT;
 
 /// Rows of a mode-shape column as stored for the products: the 25 or 26 bodies padded with
@@ -73,28 +75,30 @@ pub enum Products {
 }
 
 /// x += A q and v += A q̇ over rows `first..first + ROWS` of the columns of A, in one pass over
-/// the columns with the sums in registers; `FUSED` rounds each multiply-add once.
+/// the columns with the sums in registers; `FUSED` rounds each multiply-add once. For one run
+/// (`T = f64`) or several side by side ([`Lanes`]).
 #[inline(always)]
-fn accumulate<const ROWS: usize, const FUSED: bool>(
+fn accumulate<T: Real, const ROWS: usize, const FUSED: bool>(
     columns: &[Padded],
-    q: &[f64],
-    qd: &[f64],
+    q: &[T],
+    qd: &[T],
     first: usize,
-    x: &mut Padded,
-    v: &mut Padded,
+    x: &mut [T; PADDED],
+    v: &mut [T; PADDED],
 ) {
-    let (mut xs, mut vs) = ([0.0; ROWS], [0.0; ROWS]);
+    let zero = T::splat(0.0);
+    let (mut xs, mut vs) = ([zero; ROWS], [zero; ROWS]);
     for ((column, &qj), &vj) in columns.iter().zip(q).zip(qd) {
         let rows: &[f64; ROWS] = column[first..first + ROWS]
             .try_into()
             .expect("the block lies inside the padded column");
         for r in 0..ROWS {
             if FUSED {
-                xs[r] = rows[r].mul_add(qj, xs[r]);
-                vs[r] = rows[r].mul_add(vj, vs[r]);
+                xs[r] = qj.mul_add_scalar(rows[r], xs[r]);
+                vs[r] = vj.mul_add_scalar(rows[r], vs[r]);
             } else {
-                xs[r] += rows[r] * qj;
-                vs[r] += rows[r] * vj;
+                xs[r] = xs[r] + qj * rows[r];
+                vs[r] = vs[r] + vj * rows[r];
             }
         }
     }
@@ -105,7 +109,7 @@ fn accumulate<const ROWS: usize, const FUSED: bool>(
 /// x = A q and v = A q̇, portable: blocks of rows, plain arithmetic.
 fn combine_portable(columns: &[Padded], q: &[f64], qd: &[f64], x: &mut Padded, v: &mut Padded) {
     for first in (0..PADDED).step_by(PORTABLE_ROWS) {
-        accumulate::<PORTABLE_ROWS, false>(columns, q, qd, first, x, v);
+        accumulate::<f64, PORTABLE_ROWS, false>(columns, q, qd, first, x, v);
     }
 }
 
@@ -114,7 +118,7 @@ fn combine_portable(columns: &[Padded], q: &[f64], qd: &[f64], x: &mut Padded, v
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2+fma"))]
 fn combine_dispatched(columns: &[Padded], q: &[f64], qd: &[f64], x: &mut Padded, v: &mut Padded) {
     if target_cfg_f!(target_feature = "fma") {
-        accumulate::<PADDED, true>(columns, q, qd, 0, x, v);
+        accumulate::<f64, PADDED, true>(columns, q, qd, 0, x, v);
     } else {
         combine_portable(columns, q, qd, x, v);
     }
@@ -133,6 +137,85 @@ fn combine(
         Products::Dispatched => combine_dispatched(columns, q, qd, x, v),
         Products::Portable => combine_portable(columns, q, qd, x, v),
     }
+}
+
+/// A padded vector of [`LANES`] runs side by side.
+type PaddedLanes = [Lanes; PADDED];
+
+/// [`combine`] for runs side by side, in the same operations per lane: blocks of rows whose
+/// sums fit the registers (5 rows of x and of v in 10 zmm, the 25 bodies of the rigid seat in
+/// five blocks; or 2 rows in 8 ymm) while the columns stream once per block.
+fn combine_lanes(
+    products: Products,
+    columns: &[Padded],
+    q: &[Lanes],
+    qd: &[Lanes],
+    x: &mut PaddedLanes,
+    v: &mut PaddedLanes,
+) {
+    match products {
+        Products::Dispatched => combine_lanes_dispatched(columns, q, qd, x, v),
+        Products::Portable => combine_lanes_blocks::<2, false>(columns, q, qd, x, v),
+    }
+}
+
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2+fma"))]
+fn combine_lanes_dispatched(
+    columns: &[Padded],
+    q: &[Lanes],
+    qd: &[Lanes],
+    x: &mut PaddedLanes,
+    v: &mut PaddedLanes,
+) {
+    match (
+        target_cfg_f!(target_feature = "avx512f"),
+        target_cfg_f!(target_feature = "fma"),
+    ) {
+        (true, _) => combine_lanes_blocks::<5, true>(columns, q, qd, x, v),
+        (false, true) => combine_lanes_blocks::<2, true>(columns, q, qd, x, v),
+        (false, false) => combine_lanes_blocks::<2, false>(columns, q, qd, x, v),
+    }
+}
+
+/// The blocks of `ROWS` rows that hold the modes' bodies (the rows after them stay 0; a last
+/// block that would pass the padding ends on it instead, recomputing a few rows).
+#[inline(always)]
+fn combine_lanes_blocks<const ROWS: usize, const FUSED: bool>(
+    columns: &[Padded],
+    q: &[Lanes],
+    qd: &[Lanes],
+    x: &mut PaddedLanes,
+    v: &mut PaddedLanes,
+) {
+    for first in (0..q.len()).step_by(ROWS) {
+        let first = first.min(PADDED - ROWS);
+        accumulate::<Lanes, ROWS, FUSED>(columns, q, qd, first, x, v);
+    }
+}
+
+/// [`step_modes`] for runs side by side.
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn step_mode_lanes(
+    step: &ModalStep,
+    q: &PaddedLanes,
+    qd: &PaddedLanes,
+    u_start: Lanes,
+    u_end: Lanes,
+    next_q: &mut PaddedLanes,
+    next_qd: &mut PaddedLanes,
+) {
+    update_modes(step, q, qd, u_start, u_end, next_q, next_qd);
+}
+
+/// [`all_finite`] for runs side by side: x·0 is 0 for a finite x and NaN otherwise, and a sum
+/// of zeros with one NaN is NaN.
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn all_lanes_finite(x: &PaddedLanes, v: &PaddedLanes) -> bool {
+    let mut zeros = Lanes::splat(0.0);
+    each_index!(Lanes, PADDED, |i| {
+        zeros = zeros + x[i] * 0.0 + v[i] * 0.0;
+    });
+    zeros == Lanes::splat(0.0)
 }
 
 /// The 2×2 step of every mode for one step size, as separate padded arrays so the update
@@ -161,13 +244,27 @@ fn step_modes(
     next_q: &mut Padded,
     next_qd: &mut Padded,
 ) {
-    for i in 0..PADDED {
+    update_modes(step, q, qd, u_start, u_end, next_q, next_qd);
+}
+
+/// [`step_modes`] of one run or of several side by side.
+#[inline(always)]
+fn update_modes<T: Real>(
+    step: &ModalStep,
+    q: &[T; PADDED],
+    qd: &[T; PADDED],
+    u_start: T,
+    u_end: T,
+    next_q: &mut [T; PADDED],
+    next_qd: &mut [T; PADDED],
+) {
+    each_index!(T, PADDED, |i| {
         let (qi, vi) = (q[i], qd[i]);
         next_q[i] =
-            step.p_qq[i] * qi + step.p_qv[i] * vi + step.s_q[i] * u_start + step.e_q[i] * u_end;
+            qi * step.p_qq[i] + vi * step.p_qv[i] + u_start * step.s_q[i] + u_end * step.e_q[i];
         next_qd[i] =
-            step.p_vq[i] * qi + step.p_vv[i] * vi + step.s_v[i] * u_start + step.e_v[i] * u_end;
-    }
+            qi * step.p_vq[i] + vi * step.p_vv[i] + u_start * step.s_v[i] + u_end * step.e_v[i];
+    });
 }
 
 /// A 4×4 matrix, row-major, for the augmented exponential of one mode.
@@ -514,6 +611,34 @@ impl ModalState {
     }
 }
 
+/// The modal states of [`LANES`] runs of one model side by side, and the physical states they
+/// stand for, padded with zeros like [`ModalState`]; a step writes the other point and flips.
+#[derive(Debug, Clone)]
+pub struct ModalLanes {
+    points: [LanePoint; 2],
+    current: usize,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct LanePoint {
+    q: PaddedLanes,
+    qd: PaddedLanes,
+    x: PaddedLanes,
+    v: PaddedLanes,
+}
+
+impl ModalLanes {
+    /// Displacements and velocities of every body in every lane, the pelvis included (0 on
+    /// the rigid seat).
+    pub(crate) fn bodies(&self) -> (&[Lanes; BODY_COUNT], &[Lanes; BODY_COUNT]) {
+        let point = &self.points[self.current];
+        let (Some(x), Some(v)) = (point.x.first_chunk(), point.v.first_chunk()) else {
+            unreachable!("the padded layout holds every body")
+        };
+        (x, v)
+    }
+}
+
 impl ModalIntegrator {
     /// The modes of `model`: uncoupled on the rigid seat, coupled by the cushion. The
     /// decomposition is checked: mass-orthonormal shapes and the static response to a held input
@@ -761,7 +886,7 @@ impl ModalIntegrator {
         let (omega, participation, scheme) = (&self.omega, &self.participation, self.scheme);
         match &mut self.damping {
             Damping::Uncoupled { damping, cache } => {
-                let step = cache.get_or_try_insert(h, || {
+                let step = cache.get_or_try_insert(h, |h| {
                     Self::make_step(omega, damping, participation, scheme, h)
                 })?;
                 step_modes(
@@ -783,7 +908,7 @@ impl ModalIntegrator {
                 y_next,
             } => {
                 let (a, b, invariants) = (&*a, &*b, &*invariants);
-                let d = cache.get_or_try_insert(h, || Discretization::new(a, b, h, invariants))?;
+                let d = cache.get_or_try_insert(h, |h| Discretization::new(a, b, h, invariants))?;
                 for i in 0..n {
                     y[i] = omega[i] * now.q[i];
                     y[n + i] = now.qd[i];
@@ -800,6 +925,105 @@ impl ModalIntegrator {
         // x and ẋ suffice: every row of each (the padded ones too) sums a product with every
         // mode, so a non-finite q or q̇ reaches all of them (∞·0 is NaN).
         if !all_finite(x, v) {
+            return Err(Error::Numerical(
+                "the step would give a non-finite state".into(),
+            ));
+        }
+        state.current = 1 - state.current;
+        Ok(())
+    }
+
+    /// Every lane in the physical state (x, ẋ), its modes projected as [`Self::project`]
+    /// projects them; `None` when the modes couple (the cushion), which runs side by side do
+    /// not support.
+    pub fn lanes_at(&self, x: &[f64], v: &[f64]) -> Option<Box<ModalLanes>> {
+        if !matches!(self.damping, Damping::Uncoupled { .. }) {
+            return None;
+        }
+        let mut one = ModalState::zeros(self.dof());
+        self.project(x, v, &mut one);
+        let point = &one.points[one.current];
+        let splat = |p: &Padded| p.map(Lanes::splat);
+        let lane_point = LanePoint {
+            q: splat(&point.q),
+            qd: splat(&point.qd),
+            x: splat(&point.x),
+            v: splat(&point.v),
+        };
+        Some(Box::new(ModalLanes {
+            points: [lane_point; 2],
+            current: 0,
+        }))
+    }
+
+    /// Advances every lane by `h` with its input linear from `u_start` to `u_end`, but the
+    /// lanes whose `pieces` are not empty: each of those through its pieces (which sum to `h`;
+    /// inputs with the gravity offset, like `u_start`), as [`Self::advance`] would one after
+    /// another. Then x and ẋ of every lane. On an error
+    /// (a failed discretisation, a non-finite result, coupled modes) `state` is unchanged.
+    pub fn advance_lanes(
+        &mut self,
+        state: &mut ModalLanes,
+        h: f64,
+        u_start: Lanes,
+        u_end: Lanes,
+        pieces: &[Vec<Piece>; LANES],
+    ) -> Result<(), Error> {
+        let n = self.omega.len();
+        let (omega, participation, scheme) = (&self.omega, &self.participation, self.scheme);
+        let Damping::Uncoupled { damping, cache } = &mut self.damping else {
+            return Err(Error::InvalidParameter(
+                "runs side by side need uncoupled modes (no cushion)".into(),
+            ));
+        };
+        let mut make = |h: f64| {
+            cache
+                .get_or_try_insert(h, |h| {
+                    Self::make_step(omega, damping, participation, scheme, h)
+                })
+                .cloned()
+        };
+        let [first, second] = &mut state.points;
+        let (now, next) = if state.current == 0 {
+            (&*first, second)
+        } else {
+            (&*second, first)
+        };
+        let step = make(h)?;
+        step_mode_lanes(
+            &step,
+            &now.q,
+            &now.qd,
+            u_start,
+            u_end,
+            &mut next.q,
+            &mut next.qd,
+        );
+        for (lane, pieces) in pieces.iter().enumerate().filter(|(_, p)| !p.is_empty()) {
+            let mut q: Padded = now.q.map(|m| m.0[lane]);
+            let mut qd: Padded = now.qd.map(|m| m.0[lane]);
+            let (mut next_q, mut next_qd) = ([0.0; PADDED], [0.0; PADDED]);
+            for piece in pieces {
+                let step = make(piece.h)?;
+                step_modes(
+                    &step,
+                    &q,
+                    &qd,
+                    piece.start,
+                    piece.end,
+                    &mut next_q,
+                    &mut next_qd,
+                );
+                (q, qd) = (next_q, next_qd);
+            }
+            for i in 0..PADDED {
+                next.q[i].0[lane] = q[i];
+                next.qd[i].0[lane] = qd[i];
+            }
+        }
+        let LanePoint { q, qd, x, v } = next;
+        combine_lanes(self.products, &self.columns, &q[..n], &qd[..n], x, v);
+        if !all_lanes_finite(x, v) {
             return Err(Error::Numerical(
                 "the step would give a non-finite state".into(),
             ));

@@ -2,7 +2,7 @@
 
 use crate::Error;
 use crate::limits::NEWMARK_MAX_SUBSTEPS;
-use crate::lti::same_step;
+use crate::lti::{shared_step, step_key};
 use crate::model::SpineModel;
 use crate::tridiagonal::TridiagonalFactor;
 
@@ -100,13 +100,19 @@ impl Constants {
 /// K + a₁ C + a₀ M, factored once.
 #[derive(Debug, Clone)]
 struct StepSize {
-    step: f64,
+    /// The communication step's [`step_key`] and its number of sub-steps.
+    key: (u64, usize),
     factor: TridiagonalFactor,
     constants: Constants,
 }
 
 impl StepSize {
-    fn new(model: &SpineModel, parameters: NewmarkParameters, h: f64) -> Result<Self, Error> {
+    fn new(
+        model: &SpineModel,
+        parameters: NewmarkParameters,
+        h: f64,
+        key: (u64, usize),
+    ) -> Result<Self, Error> {
         let constants = Constants::new(parameters, h);
         let factor = model
             .stiffness()
@@ -119,7 +125,7 @@ impl StepSize {
                 ))
             })?;
         Ok(Self {
-            step: h,
+            key,
             factor,
             constants,
         })
@@ -201,14 +207,12 @@ impl NewmarkIntegrator {
         u_start: f64,
         u_end: f64,
     ) -> Result<(), Error> {
-        let dt = h / substeps as f64;
-        if self
-            .step_size
-            .as_ref()
-            .is_none_or(|s| !same_step(s.step, dt))
-        {
+        // The sub-steps of the shared communication step, as on the modes.
+        let key = (step_key(h), substeps);
+        if self.step_size.as_ref().is_none_or(|s| s.key != key) {
             self.step_size = None;
-            self.step_size = Some(StepSize::new(model, self.parameters, dt)?);
+            let dt = shared_step(h) / substeps as f64;
+            self.step_size = Some(StepSize::new(model, self.parameters, dt, key)?);
         }
         self.x.copy_from_slice(x);
         self.v.copy_from_slice(v);

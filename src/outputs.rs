@@ -3,6 +3,7 @@
 use multiversion::multiversion;
 
 use crate::dri::dri_of;
+use crate::lanes::{Lanes, Real, each_index};
 use crate::model::{Cushion, SpineModel};
 use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, Subject};
 
@@ -91,25 +92,59 @@ impl Quantity {
     }
 }
 
-/// All outputs at one instant.
+/// All outputs at one instant of one run.
+pub type Outputs = OutputsOf<f64>;
+
+/// All outputs at one instant: of one run ([`Outputs`]), or of several runs side by side
+/// (`OutputsOf<Lanes>`, see [`crate::lanes`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Outputs {
+pub struct OutputsOf<T> {
     /// Disc compressions (m), positive when a disc shortens, `DISC_NAMES` order.
-    pub compression: [f64; DISC_COUNT],
+    pub compression: [T; DISC_COUNT],
     /// Axial disc forces (N), positive in compression, `DISC_NAMES` order.
-    pub disc_force: [f64; DISC_COUNT],
+    pub disc_force: [T; DISC_COUNT],
     /// Net force m (ẍ + a) on each body (N), `BODY_NAMES` order.
-    pub body_force: [f64; BODY_COUNT],
+    pub body_force: [T; BODY_COUNT],
     /// Force of the seat on the occupant (N).
-    pub seat_force: f64,
+    pub seat_force: T,
     /// Absolute head acceleration (m/s²), positive up.
-    pub head_acceleration: f64,
+    pub head_acceleration: T,
     /// Dynamic Response Index (dimensionless).
-    pub dri: f64,
+    pub dri: T,
     /// Running maximum of the DRI (dimensionless).
-    pub dri_max: f64,
+    pub dri_max: T,
     /// Cushion compression (m), positive when it shortens; 0 without a cushion.
-    pub cushion_compression: f64,
+    pub cushion_compression: T,
+}
+
+impl<T: Copy> OutputsOf<T> {
+    /// Every output `value`.
+    pub fn splat(value: T) -> Self {
+        Self {
+            compression: [value; DISC_COUNT],
+            disc_force: [value; DISC_COUNT],
+            body_force: [value; BODY_COUNT],
+            seat_force: value,
+            head_acceleration: value,
+            dri: value,
+            dri_max: value,
+            cushion_compression: value,
+        }
+    }
+
+    /// `f` of every output.
+    pub fn map<U>(&self, f: impl Fn(T) -> U) -> OutputsOf<U> {
+        OutputsOf {
+            compression: self.compression.map(&f),
+            disc_force: self.disc_force.map(&f),
+            body_force: self.body_force.map(&f),
+            seat_force: f(self.seat_force),
+            head_acceleration: f(self.head_acceleration),
+            dri: f(self.dri),
+            dri_max: f(self.dri_max),
+            cushion_compression: f(self.cushion_compression),
+        }
+    }
 }
 
 impl Outputs {
@@ -199,16 +234,7 @@ impl Outputs {
 
     /// All outputs 0.
     pub fn zeros() -> Outputs {
-        Outputs {
-            compression: [0.0; DISC_COUNT],
-            disc_force: [0.0; DISC_COUNT],
-            body_force: [0.0; BODY_COUNT],
-            seat_force: 0.0,
-            head_acceleration: 0.0,
-            dri: 0.0,
-            dri_max: 0.0,
-            cushion_compression: 0.0,
-        }
+        OutputsOf::splat(0.0)
     }
 
     /// [`Outputs::evaluate`] in place, from the displacements and velocities of every body
@@ -265,51 +291,81 @@ fn chain_outputs(
     g: f64,
     outputs: &mut Outputs,
 ) {
+    chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
+}
+
+/// [`chain_outputs`] of runs side by side.
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+pub(crate) fn chain_outputs_lanes(
+    subject: &Subject,
+    cushion: Option<Cushion>,
+    position: &[Lanes; BODY_COUNT],
+    velocity: &[Lanes; BODY_COUNT],
+    a: Lanes,
+    g: f64,
+    outputs: &mut OutputsOf<Lanes>,
+) {
+    chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
+}
+
+/// [`chain_outputs`] of one run or of several side by side: fixed lengths, so that every loop
+/// vectorises without branches.
+#[inline(always)]
+pub(crate) fn chain_outputs_of<T: Real>(
+    subject: &Subject,
+    cushion: Option<Cushion>,
+    position: &[T; BODY_COUNT],
+    velocity: &[T; BODY_COUNT],
+    a: T,
+    g: f64,
+    outputs: &mut OutputsOf<T>,
+) {
     let (alpha, beta) = (subject.alpha, subject.beta);
     let (compression, disc_force) = (&mut outputs.compression, &mut outputs.disc_force);
-    for j in 0..DISC_COUNT {
+    each_index!(T, DISC_COUNT, |j| {
         compression[j] = position[j + 1] - position[j];
         let rate = velocity[j + 1] - velocity[j];
-        disc_force[j] = subject.stiffnesses[j] * (compression[j] + beta * rate);
-    }
+        disc_force[j] = (compression[j] + rate * beta) * subject.stiffnesses[j];
+    });
     // The elastic force from below on each body (its disc's, or the cushion's on the pelvis)
     // and from above (the disc over it, none on the head): m ẍ = below − above − α m ẋ − m u,
     // the chain's K x + C ẋ in one pass.
-    let mut below = [0.0; BODY_COUNT];
+    let zero = T::splat(0.0);
+    let mut below = [zero; BODY_COUNT];
     below[..DISC_COUNT].copy_from_slice(disc_force);
-    let mut above = [0.0; BODY_COUNT];
+    let mut above = [zero; BODY_COUNT];
     above[1..].copy_from_slice(disc_force);
     if let Some(c) = cushion {
         below[BODY_COUNT - 1] =
-            -c.stiffness * position[BODY_COUNT - 1] - c.damping * velocity[BODY_COUNT - 1];
+            position[BODY_COUNT - 1] * -c.stiffness - velocity[BODY_COUNT - 1] * c.damping;
     }
     let body_force = &mut outputs.body_force;
-    let mut damper = [0.0; BODY_COUNT];
-    for i in 0..BODY_COUNT {
+    let mut damper = [zero; BODY_COUNT];
+    each_index!(T, BODY_COUNT, |i| {
         let m = subject.masses[i];
-        damper[i] = alpha * m * velocity[i];
-        body_force[i] = below[i] - above[i] - damper[i] - m * g;
-    }
+        damper[i] = velocity[i] * (alpha * m);
+        body_force[i] = below[i] - above[i] - damper[i] - T::splat(m * g);
+    });
     // The dampers' reactions on the seat frame, summed in four lanes (a short dependency chain
     // instead of one add after another).
-    let mut lanes = [0.0; 4];
-    for (i, d) in damper.iter().enumerate() {
-        lanes[i % 4] += d;
-    }
+    let mut lanes = [zero; 4];
+    each_index!(T, BODY_COUNT, |i| {
+        lanes[i % 4] = lanes[i % 4] + damper[i];
+    });
     let damper_reaction = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
     if cushion.is_none() {
         // The strapped pelvis moves with the seat: m a, whatever the forces on it.
-        body_force[BODY_COUNT - 1] = subject.masses[BODY_COUNT - 1] * a;
+        body_force[BODY_COUNT - 1] = a * subject.masses[BODY_COUNT - 1];
     }
     let (seat_force, cushion_compression) = match cushion {
         Some(c) => {
             let compression = -position[BODY_COUNT - 1];
-            let force = c.stiffness * compression - c.damping * velocity[BODY_COUNT - 1];
+            let force = compression * c.stiffness - velocity[BODY_COUNT - 1] * c.damping;
             (force - damper_reaction, compression)
         }
         None => {
-            let pelvis = subject.masses[BODY_COUNT - 1] * (a + g);
-            (disc_force[DISC_COUNT - 1] - damper_reaction + pelvis, 0.0)
+            let pelvis = (a + T::splat(g)) * subject.masses[BODY_COUNT - 1];
+            (disc_force[DISC_COUNT - 1] - damper_reaction + pelvis, zero)
         }
     };
     outputs.seat_force = seat_force;

@@ -192,6 +192,84 @@ impl Pulse {
     }
 }
 
+/// A stretch of time over which an input is linear: its length and its values at the ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    /// Length (s).
+    pub h: f64,
+    /// Value at the start (the right limit there).
+    pub start: f64,
+    /// Value at the end (the left limit there).
+    pub end: f64,
+}
+
+/// A pulse sampled every `step` from t = 0: sample k is at k·step, counted from the start, so
+/// that every whole interval is exactly `step` long and shares one discretisation; an interval
+/// with breakpoints strictly inside it is split at them, so that the piecewise-linear input is
+/// followed exactly.
+#[derive(Debug, Clone)]
+pub struct Sampling<'a> {
+    pulse: &'a Pulse,
+    step: f64,
+    breakpoints: Vec<f64>,
+    /// The first breakpoint not yet passed.
+    next: usize,
+}
+
+impl<'a> Sampling<'a> {
+    /// `pulse` every `step` (finite and positive).
+    pub fn new(pulse: &'a Pulse, step: f64) -> Self {
+        Self {
+            pulse,
+            step,
+            breakpoints: pulse.breakpoints(),
+            next: 0,
+        }
+    }
+
+    /// The seat acceleration at sample `k` (the left limit, as a step ending there sees it).
+    pub fn at(&self, k: usize) -> f64 {
+        self.pulse.left_value(k as f64 * self.step)
+    }
+
+    /// The pieces of the interval from sample `k` to `k + 1` into `pieces` (cleared first):
+    /// one of exactly `step` unless breakpoints split it. Intervals are asked for in order.
+    pub fn pieces(&mut self, k: usize, pieces: &mut Vec<Piece>) {
+        pieces.clear();
+        let (t0, t1) = (k as f64 * self.step, (k + 1) as f64 * self.step);
+        // Breakpoints closer than this to a sample are rounding hairs, not pulse features: a
+        // few ulps of t (which outgrow a fixed fraction of the step late in a long run) plus a
+        // small fraction of the step.
+        let hair = 8.0 * f64::EPSILON * t1.abs() + 1e-9 * self.step;
+        let bounds = &self.breakpoints;
+        while self.next < bounds.len() && bounds[self.next] <= t0 {
+            self.next += 1;
+        }
+        let mut t = t0;
+        while self.next < bounds.len() && bounds[self.next] < t1 {
+            let b = bounds[self.next];
+            if b - t > hair && t1 - b > hair {
+                pieces.push(self.piece(t, b));
+                t = b;
+            }
+            self.next += 1;
+        }
+        let h = if t == t0 { self.step } else { t1 - t };
+        pieces.push(Piece {
+            h,
+            ..self.piece(t, t1)
+        });
+    }
+
+    fn piece(&self, from: f64, to: f64) -> Piece {
+        Piece {
+            h: to - from,
+            start: self.pulse.right_value(from),
+            end: self.pulse.left_value(to),
+        }
+    }
+}
+
 fn interpolate(time: &[f64], value: &[f64], t: f64) -> f64 {
     let i = time.partition_point(|&s| s <= t).clamp(1, time.len() - 1);
     let w = (t - time[i - 1]) / (time[i] - time[i - 1]);

@@ -10,7 +10,7 @@ use crate::model::SpineModel;
 use crate::newmark::{NewmarkIntegrator, NewmarkParameters, substep_count};
 use crate::outputs::Outputs;
 use crate::parameter::Parameter;
-use crate::pulse::Pulse;
+use crate::pulse::{Pulse, Sampling};
 use crate::subject::BODY_COUNT;
 
 /// How the spine's equations are integrated.
@@ -245,6 +245,14 @@ impl Simulation {
         *continuable
     }
 
+    /// The model and its modes, when the spine runs on them (for runs side by side).
+    pub(crate) fn model_and_modes(&mut self) -> Option<(&SpineModel, &mut ModalIntegrator)> {
+        match &mut self.integrator {
+            Integrator::Modal { integrator, .. } => Some((&self.model, integrator)),
+            _ => None,
+        }
+    }
+
     fn forget_modal_state(&mut self) {
         if let Integrator::Modal { continuable, .. } = &mut self.integrator {
             *continuable = false;
@@ -413,31 +421,36 @@ pub fn simulate(
     Simulation::new(model, solver)?.run(pulse, stop_time, step)
 }
 
+/// The number of whole steps of `step` to `stop_time`, or an error if there is not one.
+pub(crate) fn sample_count(stop_time: f64, step: f64) -> Result<usize, Error> {
+    if !(stop_time.is_finite() && stop_time > 0.0 && step.is_finite() && step > 0.0) {
+        return Err(Error::InvalidParameter(format!(
+            "stop time and step must be finite and positive, got {stop_time} and {step}"
+        )));
+    }
+    let samples = (stop_time / step).round() as usize;
+    if samples == 0 || ((samples as f64) * step - stop_time).abs() > 1e-9 * stop_time {
+        return Err(Error::InvalidParameter(format!(
+            "stop time {stop_time} s is not a whole number of steps of {step} s"
+        )));
+    }
+    Ok(samples)
+}
+
 impl Simulation {
     /// [`simulate`] on this simulation: from the initial state ([`Self::reset`] first) with the
     /// discretisations it has cached, so that repeated runs of one model compute them once.
     pub fn run(&mut self, pulse: &Pulse, stop_time: f64, step: f64) -> Result<History, Error> {
-        if !(stop_time.is_finite() && stop_time > 0.0 && step.is_finite() && step > 0.0) {
-            return Err(Error::InvalidParameter(format!(
-                "stop time and step must be finite and positive, got {stop_time} and {step}"
-            )));
-        }
-        let samples = (stop_time / step).round() as usize;
-        if samples == 0 || ((samples as f64) * step - stop_time).abs() > 1e-9 * stop_time {
-            return Err(Error::InvalidParameter(format!(
-                "stop time {stop_time} s is not a whole number of steps of {step} s"
-            )));
-        }
+        let samples = sample_count(stop_time, step)?;
         self.reset();
-        let breakpoints = pulse.breakpoints();
         let mut history = History {
             time: Vec::with_capacity(samples + 1),
             seat_acceleration: Vec::with_capacity(samples + 1),
             outputs: Vec::with_capacity(samples + 1),
         };
-        let mut record = |sim: &Simulation, t: f64| {
-            let a = pulse.left_value(t);
-            history.time.push(t);
+        let mut sampling = Sampling::new(pulse, step);
+        let mut record = |sim: &Simulation, k: usize, a: f64| {
+            history.time.push(k as f64 * step);
             history.seat_acceleration.push(a);
             // Evaluated in place: 81 values are not copied twice more.
             history.outputs.push(Outputs::zeros());
@@ -445,23 +458,14 @@ impl Simulation {
                 sim.outputs_into(a, outputs);
             }
         };
-        record(self, 0.0);
+        record(self, 0, sampling.at(0));
+        let mut pieces = Vec::new();
         for k in 0..samples {
-            // Sample times counted from the start, so every step has the same length to rounding.
-            let (t0, t1) = (k as f64 * step, (k + 1) as f64 * step);
-            // Breakpoints closer than this to a step boundary are rounding hairs, not pulse
-            // features: a few ulps of t (which outgrow a fixed fraction of the step late in a
-            // long run) plus a small fraction of the step.
-            let hair = 8.0 * f64::EPSILON * t1.abs() + 1e-9 * step;
-            let mut t = t0;
-            for &b in breakpoints.iter().filter(|&&b| b > t0 && b < t1) {
-                if b - t > hair && t1 - b > hair {
-                    self.advance_continuing(b - t, pulse.right_value(t), pulse.left_value(b))?;
-                    t = b;
-                }
+            sampling.pieces(k, &mut pieces);
+            for piece in &pieces {
+                self.advance_continuing(piece.h, piece.start, piece.end)?;
             }
-            self.advance_continuing(t1 - t, pulse.right_value(t), pulse.left_value(t1))?;
-            record(self, t1);
+            record(self, k + 1, sampling.at(k + 1));
         }
         Ok(history)
     }

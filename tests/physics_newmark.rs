@@ -233,10 +233,10 @@ fn fused_kernel_agrees_with_the_textbook_sequence_on_the_paper_scenario() {
 }
 
 /// How closely Newmark on the modes and on the chain agree, relative to the largest
-/// displacement or velocity of the run: two roundings of up to 2,500 sub-steps (about 2e-12 apart
-/// at worst here), the chain's carrying the rounding of x' − x amplified by a₀h² = 1/β into its
+/// displacement or velocity of the run: two roundings of up to 2,500 sub-steps (6.5e-12 apart at
+/// worst here), the chain's carrying the rounding of x' − x amplified by a₀h² = 1/β into its
 /// acceleration on every sub-step.
-const AGREEMENT: f64 = 5e-12;
+const AGREEMENT: f64 = 1e-11;
 
 /// x and ẋ after each step of `steps` (length, input at the start, input at the end) from rest,
 /// through `Simulation` (on the rigid seat: Newmark on each mode) and through the chain's own

@@ -138,8 +138,10 @@ fn position(columns: &[Column], name: &str) -> usize {
 }
 
 /// One CSV row: integers as integers, booleans as true/false, numbers in their shortest form
-/// that reads back to the same bits.
+/// that reads back to the same bits (by Ryū, some 3× faster than the standard formatter: a
+/// 10,000-run study writes 1.7 million numbers).
 fn write_row(out: &mut impl Write, columns: &[Column], row: &[f64]) -> std::io::Result<()> {
+    let mut number = ryu::Buffer::new();
     for (i, (column, value)) in columns.iter().zip(row).enumerate() {
         if i > 0 {
             out.write_all(b",")?;
@@ -147,7 +149,7 @@ fn write_row(out: &mut impl Write, columns: &[Column], row: &[f64]) -> std::io::
         match column.kind {
             ColumnKind::Integer => write!(out, "{}", *value as u64)?,
             ColumnKind::Bool => out.write_all(if *value != 0.0 { b"true" } else { b"false" })?,
-            ColumnKind::Number => write!(out, "{value:?}")?,
+            ColumnKind::Number => out.write_all(number.format(*value).as_bytes())?,
         }
     }
     out.write_all(b"\n")

@@ -10,15 +10,16 @@ use std::ops::Range;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use multiversion::multiversion;
 use rayon::prelude::*;
 use toml::{Table, Value};
 
 use crate::ejection::Ejection;
+use crate::lanes::LANES;
 use crate::limits::{self, SEAT_ACCELERATION};
 use crate::newmark::NewmarkParameters;
+use crate::peaks::{Peaks, peaks_of_runs};
 use crate::pulse::AccelerationUnit;
-use crate::subject::{BODY_COUNT, DISC_COUNT};
+use crate::subject::DISC_COUNT;
 use crate::{Cushion, Error, ModelOptions, Outputs, Pulse, Quantity, Simulation, Solver};
 use crate::{SpineModel, Subject};
 
@@ -210,6 +211,9 @@ impl Study {
     /// Runs `runs` on the current rayon pool; rows (one value per column, booleans 0/1) come back
     /// in run order. Once `cancel` is set, runs not yet started are skipped and the completed
     /// ones returned. `done` is called after each run (for a progress bar).
+    ///
+    /// The runs go to the workers in blocks of [`LANES`], so that consecutive runs of one model
+    /// are stepped side by side; a run's row does not depend on its block.
     pub fn run_range(
         &self,
         runs: Range<usize>,
@@ -217,34 +221,58 @@ impl Study {
         done: &(dyn Fn() + Sync),
     ) -> Result<Vec<Vec<f64>>, Error> {
         let end = runs.end.min(self.run_count());
-        let rows: Vec<Option<Result<Vec<f64>, Error>>> = (runs.start..end)
+        let blocks: Vec<Range<usize>> = (runs.start..end)
+            .step_by(LANES)
+            .map(|first| first..(first + LANES).min(end))
+            .collect();
+        let rows: Vec<Option<Result<Vec<Vec<f64>>, Error>>> = blocks
             .into_par_iter()
-            .map_init(Prepared::default, |prepared, run| {
+            .map_init(Prepared::default, |prepared, block| {
                 if cancel.load(Ordering::Relaxed) {
                     return None;
                 }
-                let row = self.run(run, prepared);
-                done();
-                Some(row)
+                Some(self.run_block(block, prepared, done))
             })
             .collect();
-        rows.into_iter().flatten().collect()
+        let mut all = Vec::with_capacity(end.saturating_sub(runs.start));
+        for block in rows.into_iter().flatten() {
+            all.extend(block?);
+        }
+        Ok(all)
     }
 
-    /// One run's row.
-    fn run(&self, run: usize, prepared: &mut Prepared) -> Result<Vec<f64>, Error> {
-        let levels = self.spec.levels_of_run(run)?;
-        let case = self
-            .case(&levels)
-            .map_err(|e| Error::InvalidParameter(format!("run {run}: {e}")))?;
-        let simulation = prepared.get(&case)?;
-        let (max, min) = peaks(
-            simulation,
-            &case.pulse,
-            self.spec.stop_time,
-            self.spec.step,
-            &self.quantities,
-        )?;
+    /// The rows of a block of runs: each stretch of consecutive runs with one model runs on one
+    /// prepared simulation.
+    fn run_block(
+        &self,
+        block: Range<usize>,
+        prepared: &mut Prepared,
+        done: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Vec<f64>>, Error> {
+        let mut cases = Vec::with_capacity(block.len());
+        for run in block.clone() {
+            let levels = self.spec.levels_of_run(run)?;
+            let case = self
+                .case(&levels)
+                .map_err(|e| Error::InvalidParameter(format!("run {run}: {e}")))?;
+            cases.push((run, levels, model_key(&case), case));
+        }
+        let mut rows = Vec::with_capacity(cases.len());
+        for stretch in cases.chunk_by(|a, b| a.2 == b.2) {
+            let simulation = prepared.get(&stretch[0].3)?;
+            let pulses: Vec<Pulse> = stretch.iter().map(|c| c.3.pulse.clone()).collect();
+            let peaks = peaks_of_runs(simulation, &pulses, self.spec.stop_time, self.spec.step)?;
+            for ((run, levels, ..), peaks) in stretch.iter().zip(&peaks) {
+                rows.push(self.row(*run, levels, peaks));
+                done();
+            }
+        }
+        Ok(rows)
+    }
+
+    /// One run's row from its factor levels and peaks.
+    fn row(&self, run: usize, levels: &[Level], peaks: &Peaks) -> Vec<f64> {
+        let (max, min) = peaks.of(&self.quantities);
         let mut row = Vec::with_capacity(self.columns.len());
         row.push(run as f64);
         row.extend(levels.iter().map(Level::as_f64));
@@ -254,7 +282,7 @@ impl Study {
         let dri_max = max[self.position(Quantity::DriMax)];
         let lumbar = max[self.position(Quantity::DiscForce(DISC_COUNT - 1))];
         row.extend(Injury::assess(dri_max, lumbar).values());
-        Ok(row)
+        row
     }
 
     fn position(&self, q: Quantity) -> usize {
@@ -398,122 +426,6 @@ impl Study {
     }
 }
 
-/// Simulates `pulse` to `stop_time` every `step`, as [`crate::simulate`] does (steps split at
-/// the pulse's breakpoints), keeping only each output's largest and smallest sample.
-///
-/// Every whole step is exactly `step` long, where `(k + 1)·step − k·step` would take eight
-/// values differing in the last bits over 500 steps, each a matrix exponential for a new
-/// model; so a run needs one step size, plus two for a breakpoint between samples.
-fn peaks(
-    simulation: &mut Simulation,
-    pulse: &Pulse,
-    stop_time: f64,
-    step: f64,
-    quantities: &[Quantity],
-) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let samples = (stop_time / step).round() as usize;
-    let breakpoints = pulse.breakpoints();
-    let mut peaks = Peaks::new();
-    peaks.track(simulation, pulse.left_value(0.0));
-    let mut next_breakpoint = 0;
-    for k in 0..samples {
-        let (t0, t1) = (k as f64 * step, (k + 1) as f64 * step);
-        let mut t = t0;
-        while next_breakpoint < breakpoints.len() && breakpoints[next_breakpoint] <= t0 {
-            next_breakpoint += 1;
-        }
-        while next_breakpoint < breakpoints.len() && breakpoints[next_breakpoint] < t1 {
-            let b = breakpoints[next_breakpoint];
-            if b - t > 1e-12 * step && t1 - b > 1e-12 * step {
-                simulation.advance_continuing(b - t, pulse.right_value(t), pulse.left_value(b))?;
-                t = b;
-            }
-            next_breakpoint += 1;
-        }
-        let rest = if t == t0 { step } else { step - (t - t0) };
-        simulation.advance_continuing(rest, pulse.right_value(t), pulse.left_value(t1))?;
-        peaks.track(simulation, pulse.left_value(t1));
-    }
-    Ok(peaks.of(quantities))
-}
-
-/// The largest and smallest value of every output so far.
-struct Peaks {
-    max: Outputs,
-    min: Outputs,
-    /// The outputs of the latest sample (a buffer, so that no sample is copied).
-    sample: Outputs,
-}
-
-impl Peaks {
-    fn new() -> Self {
-        let filled = |value: f64| Outputs {
-            compression: [value; DISC_COUNT],
-            disc_force: [value; DISC_COUNT],
-            body_force: [value; BODY_COUNT],
-            seat_force: value,
-            head_acceleration: value,
-            dri: value,
-            dri_max: value,
-            cushion_compression: value,
-        };
-        Self {
-            max: filled(f64::NEG_INFINITY),
-            min: filled(f64::INFINITY),
-            sample: Outputs::zeros(),
-        }
-    }
-
-    /// Raises `max` and lowers `min` to the outputs of `simulation` now, under seat
-    /// acceleration `a`.
-    fn track(&mut self, simulation: &Simulation, a: f64) {
-        simulation.outputs_into(a, &mut self.sample);
-        extend(&mut self.max, &mut self.min, &self.sample);
-    }
-
-    /// The peaks of `quantities`, in their order.
-    fn of(&self, quantities: &[Quantity]) -> (Vec<f64>, Vec<f64>) {
-        let max = quantities.iter().map(|&q| self.max.get(q)).collect();
-        let min = quantities.iter().map(|&q| self.min.get(q)).collect();
-        (max, min)
-    }
-}
-
-/// Raises `max` and lowers `min` to `y`, output by output: fixed-length loops over the output
-/// arrays, a few vector instructions each.
-#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn extend(max: &mut Outputs, min: &mut Outputs, y: &Outputs) {
-    fn each<const N: usize>(max: &mut [f64; N], min: &mut [f64; N], y: &[f64; N]) {
-        for i in 0..N {
-            max[i] = if y[i] > max[i] { y[i] } else { max[i] };
-            min[i] = if y[i] < min[i] { y[i] } else { min[i] };
-        }
-    }
-    each(&mut max.compression, &mut min.compression, &y.compression);
-    each(&mut max.disc_force, &mut min.disc_force, &y.disc_force);
-    each(&mut max.body_force, &mut min.body_force, &y.body_force);
-    let scalars = |o: &Outputs| {
-        [
-            o.seat_force,
-            o.head_acceleration,
-            o.dri,
-            o.dri_max,
-            o.cushion_compression,
-        ]
-    };
-    let (mut hi, mut lo) = (scalars(max), scalars(min));
-    each(&mut hi, &mut lo, &scalars(y));
-    for (o, s) in [(&mut *max, hi), (&mut *min, lo)] {
-        [
-            o.seat_force,
-            o.head_acceleration,
-            o.dri,
-            o.dri_max,
-            o.cushion_compression,
-        ] = s;
-    }
-}
-
 /// The outputs of one run driven by a sampled seat acceleration, linear between samples, from
 /// rest at `times[0]`; `parameters` are study factors (model ones only) plus `solver`,
 /// `subject` and `subject_mass`. Returns the output quantities and their samples at `times`.
@@ -598,45 +510,4 @@ pub fn simulate_samples(
     }
     let with_cushion = simulation.model().options().cushion.is_some();
     Ok((Quantity::all(with_cushion), outputs))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn tracking_follows_quantity_all() {
-        for cushion in [None, Some(Cushion::VAN_TOEN_MEAN)] {
-            let model = SpineModel::new(
-                Subject::paper(),
-                ModelOptions {
-                    cushion,
-                    gravity: 9.81,
-                },
-            )
-            .unwrap();
-            let mut simulation = Simulation::new(model, Solver::Exact).unwrap();
-            let quantities = Quantity::all(cushion.is_some());
-            let mut peaks = Peaks::new();
-            let mut samples = Vec::new();
-            // Rising, then falling back past the start: every output moves both ways.
-            for (h, a0, a1) in [(0.05, 0.0, 100.0), (0.03, 100.0, -300.0)] {
-                simulation.advance(h, a0, a1).unwrap();
-                peaks.track(&simulation, a1);
-                let outputs = simulation.outputs(a1);
-                samples.push(
-                    quantities
-                        .iter()
-                        .map(|q| outputs.get(*q))
-                        .collect::<Vec<_>>(),
-                );
-            }
-            let (max, min) = peaks.of(&quantities);
-            for (k, q) in quantities.iter().enumerate() {
-                let (first, second) = (samples[0][k], samples[1][k]);
-                assert_eq!(max[k], first.max(second), "{}", q.name());
-                assert_eq!(min[k], first.min(second), "{}", q.name());
-            }
-        }
-    }
 }

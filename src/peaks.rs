@@ -1,0 +1,230 @@
+//! The largest and smallest value of every output over a run: what a design study keeps of an
+//! ejection when it asks for no history.
+//!
+//! Runs of one model on its uncoupled modes (the rigid seat) are stepped side by side,
+//! [`LANES`] at a time (see [`crate::lanes`]): each lane gives the bits its run gives alone,
+//! which [`one_run`] computes through [`Simulation::advance_continuing`]. Other models run one
+//! after another.
+
+use multiversion::multiversion;
+
+use crate::dri::{DriModel, dri_of};
+use crate::lanes::{LANES, Lanes, Real, each_index};
+use crate::outputs::{OutputsOf, chain_outputs_lanes};
+use crate::parameter::Parameter;
+use crate::pulse::{Piece, Sampling};
+use crate::simulation::sample_count;
+use crate::{Error, Outputs, Pulse, Quantity, Simulation};
+
+/// The largest and smallest sample of every output of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Peaks {
+    /// The largest sample of each output.
+    pub max: Outputs,
+    /// The smallest sample of each output.
+    pub min: Outputs,
+}
+
+impl Peaks {
+    /// The peaks of `quantities`, in their order: (largest, smallest).
+    pub fn of(&self, quantities: &[Quantity]) -> (Vec<f64>, Vec<f64>) {
+        let max = quantities.iter().map(|&q| self.max.get(q)).collect();
+        let min = quantities.iter().map(|&q| self.min.get(q)).collect();
+        (max, min)
+    }
+}
+
+/// Fewer runs than this are not worth the lanes they would leave empty.
+const SIDE_BY_SIDE_FROM: usize = 3;
+
+/// The peaks of the outputs of `simulation`'s model under each of `pulses`, from the initial
+/// state, sampled every `step` to `stop_time` as [`Simulation::run`] samples them; each run
+/// gives the same bits alone or beside others. `simulation` is left reset, its discretisations
+/// cached.
+pub fn peaks_of_runs(
+    simulation: &mut Simulation,
+    pulses: &[Pulse],
+    stop_time: f64,
+    step: f64,
+) -> Result<Vec<Peaks>, Error> {
+    let samples = sample_count(stop_time, step)?;
+    let mut all = Vec::with_capacity(pulses.len());
+    let side_by_side = pulses.len() >= SIDE_BY_SIDE_FROM
+        && simulation.model().options().cushion.is_none()
+        && simulation.model_and_modes().is_some();
+    if side_by_side {
+        for chunk in pulses.chunks(LANES) {
+            all.extend(runs_side_by_side(simulation, chunk, samples, step)?);
+        }
+    } else {
+        for pulse in pulses {
+            all.push(one_run(simulation, pulse, samples, step)?);
+        }
+    }
+    simulation.reset();
+    Ok(all)
+}
+
+/// One run through the simulation's own steps.
+fn one_run(
+    simulation: &mut Simulation,
+    pulse: &Pulse,
+    samples: usize,
+    step: f64,
+) -> Result<Peaks, Error> {
+    simulation.reset();
+    let mut sampling = Sampling::new(pulse, step);
+    let (mut max, mut min) = (
+        Outputs::splat(f64::NEG_INFINITY),
+        Outputs::splat(f64::INFINITY),
+    );
+    let mut sample = Outputs::zeros();
+    simulation.outputs_into(sampling.at(0), &mut sample);
+    extend(&mut max, &mut min, &sample);
+    let mut pieces = Vec::new();
+    for k in 0..samples {
+        sampling.pieces(k, &mut pieces);
+        for piece in &pieces {
+            simulation.advance_continuing(piece.h, piece.start, piece.end)?;
+        }
+        simulation.outputs_into(sampling.at(k + 1), &mut sample);
+        extend(&mut max, &mut min, &sample);
+    }
+    Ok(Peaks { max, min })
+}
+
+/// Up to [`LANES`] runs in the lanes of one modal state; the lanes past `pulses` repeat its
+/// last run and are dropped. The operations of each lane are those of [`one_run`]: the same
+/// pieces, the same modal steps (a lane split by a breakpoint steps through its pieces alone),
+/// the same DRI model and outputs.
+fn runs_side_by_side(
+    simulation: &mut Simulation,
+    pulses: &[Pulse],
+    samples: usize,
+    step: f64,
+) -> Result<Vec<Peaks>, Error> {
+    simulation.reset();
+    let start = simulation.state().clone();
+    let Some((model, modes)) = simulation.model_and_modes() else {
+        unreachable!("checked by the caller")
+    };
+    let Some(mut state) = modes.lanes_at(&start.x, &start.v) else {
+        unreachable!("checked by the caller: no cushion")
+    };
+    let (subject, cushion, g) = (
+        model.subject(),
+        model.options().cushion,
+        model.options().gravity,
+    );
+    let mut samplings: [Sampling; LANES] =
+        std::array::from_fn(|l| Sampling::new(&pulses[l.min(pulses.len() - 1)], step));
+    let mut dri_models: [DriModel; LANES] = Default::default();
+    let mut dri = [start.dri; LANES];
+    let mut dri_max = [start.dri_max; LANES];
+    let mut pieces: [Vec<Piece>; LANES] = Default::default();
+    let mut split: [Vec<Piece>; LANES] = Default::default();
+    let (mut max, mut min) = (
+        OutputsOf::splat(Lanes::splat(f64::NEG_INFINITY)),
+        OutputsOf::splat(Lanes::splat(f64::INFINITY)),
+    );
+    let mut sample = OutputsOf::splat(Lanes::splat(0.0));
+    let mut track = |state: &crate::modal::ModalLanes,
+                     k: usize,
+                     dri: &[[f64; 2]; LANES],
+                     dri_max: &[f64; LANES],
+                     samplings: &[Sampling; LANES]| {
+        let a = Lanes(std::array::from_fn(|l| samplings[l].at(k)));
+        let (x, v) = state.bodies();
+        chain_outputs_lanes(subject, cushion, x, v, a, g, &mut sample);
+        for l in 0..LANES {
+            sample.dri.0[l] = dri_of(dri[l][0]);
+            sample.dri_max.0[l] = dri_max[l];
+        }
+        extend_lanes(&mut max, &mut min, &sample);
+    };
+    track(&state, 0, &dri, &dri_max, &samplings);
+    for k in 0..samples {
+        let (mut u_start, mut u_end) = (Lanes::splat(0.0), Lanes::splat(0.0));
+        for l in 0..LANES {
+            samplings[l].pieces(k, &mut pieces[l]);
+            split[l].clear();
+            for piece in &pieces[l] {
+                Parameter::SeatAcceleration.check(piece.start)?;
+                Parameter::SeatAcceleration.check(piece.end)?;
+                let peak = dri_models[l].advance(&mut dri[l], piece.h, piece.start, piece.end);
+                if !(dri[l].iter().all(|d| d.is_finite()) && peak.is_finite()) {
+                    return Err(Error::Numerical(
+                        "the step would give a non-finite DRI state".into(),
+                    ));
+                }
+                dri_max[l] = dri_max[l].max(peak);
+            }
+            if let [whole] = pieces[l][..] {
+                u_start.0[l] = whole.start + g;
+                u_end.0[l] = whole.end + g;
+            } else {
+                split[l].extend(pieces[l].iter().map(|p| Piece {
+                    h: p.h,
+                    start: p.start + g,
+                    end: p.end + g,
+                }));
+            }
+        }
+        modes.advance_lanes(&mut state, step, u_start, u_end, &split)?;
+        track(&state, k + 1, &dri, &dri_max, &samplings);
+    }
+    Ok((0..pulses.len())
+        .map(|l| Peaks {
+            max: max.map(|x| x.0[l]),
+            min: min.map(|x| x.0[l]),
+        })
+        .collect())
+}
+
+/// Raises `max` and lowers `min` to `y`, output by output.
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn extend(max: &mut Outputs, min: &mut Outputs, y: &Outputs) {
+    extend_of(max, min, y);
+}
+
+/// [`extend`] for runs side by side.
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn extend_lanes(max: &mut OutputsOf<Lanes>, min: &mut OutputsOf<Lanes>, y: &OutputsOf<Lanes>) {
+    extend_of(max, min, y);
+}
+
+/// [`extend`] of one run or several: fixed-length loops over the output arrays, a few vector
+/// instructions each.
+#[inline(always)]
+fn extend_of<T: Real>(max: &mut OutputsOf<T>, min: &mut OutputsOf<T>, y: &OutputsOf<T>) {
+    #[inline(always)]
+    fn each<T: Real, const N: usize>(max: &mut [T; N], min: &mut [T; N], y: &[T; N]) {
+        each_index!(T, N, |i| {
+            max[i] = y[i].raise_to(max[i]);
+            min[i] = y[i].lower_to(min[i]);
+        });
+    }
+    each(&mut max.compression, &mut min.compression, &y.compression);
+    each(&mut max.disc_force, &mut min.disc_force, &y.disc_force);
+    each(&mut max.body_force, &mut min.body_force, &y.body_force);
+    let scalars = |o: &OutputsOf<T>| {
+        [
+            o.seat_force,
+            o.head_acceleration,
+            o.dri,
+            o.dri_max,
+            o.cushion_compression,
+        ]
+    };
+    let (mut hi, mut lo) = (scalars(max), scalars(min));
+    each(&mut hi, &mut lo, &scalars(y));
+    for (o, s) in [(&mut *max, hi), (&mut *min, lo)] {
+        [
+            o.seat_force,
+            o.head_acceleration,
+            o.dri,
+            o.dri_max,
+            o.cushion_compression,
+        ] = s;
+    }
+}
