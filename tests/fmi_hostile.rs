@@ -1,6 +1,9 @@
 //! Hostile but legal parameters, step sizes, times and arguments (the cases of the
 //! dependable-FMU issue), each of which must be refused cleanly, with an error naming what is
-//! wrong, or complete correctly within a second.
+//! wrong, or complete correctly within a second; a refused instance must then come back with
+//! a reset (FMI 2.0's Error state and FMI 3.0's Terminated both allow it) and run correctly.
+//! Every case that both FMI versions can express is written once, generic over [`Version`],
+//! and run through the FMI 2.0 and the FMI 3.0 functions.
 //!
 //! Every case runs in a child process (this test binary again, `hostile_child`), so that a hang
 //! is ended (the child is killed after `KILL_AFTER`), an abort is reported as a failure of its
@@ -13,111 +16,537 @@
 mod fmi_support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::ffi::{c_char, c_void};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
+use fmi_support::fmi3::{Fmu3, Instantiation};
 use fmi_support::*;
-use spine_ejection::fmi2::interface::GUID;
+use spine_ejection::fmi2::interface::{GUID, TIME};
 use spine_ejection::fmi2::*;
+use spine_ejection::fmi3::*;
 
 /// What a case must do within.
 const WITHIN: Duration = Duration::from_secs(1);
 /// When a case's child is given up on and killed.
 const KILL_AFTER: Duration = Duration::from_secs(4);
 
+/// Each case once for each FMI version: `name => function(arguments);`, the function generic
+/// over [`Version`].
+macro_rules! both_versions {
+    ($($name:literal => $case:ident($($arg:expr),*);)*) => {
+        vec![$(
+            (concat!("FMI 2.0: ", $name), (|| $case::<Fmu>($($arg),*)) as fn() -> Verdict),
+            (concat!("FMI 3.0: ", $name), || $case::<Fmu3>($($arg),*)),
+        )*]
+    };
+}
+
 /// The cases, by name.
-const CASES: &[Case] = &[
-    ("step h = 10 s reaches the quasi-static state", || {
-        long_step(10.0, false)
-    }),
-    ("step h = 1000 s", || long_step(1e3, false)),
-    ("step h = 1000 s up to stopTime", || long_step(1e3, true)),
-    ("step h = 1e6 s", || long_step(1e6, false)),
-    ("step h = 1e6 s up to stopTime", || long_step(1e6, true)),
-    ("step h = 1e17 s", || long_step(1e17, false)),
-    ("step h = 1e17 s up to stopTime", || long_step(1e17, true)),
-    ("newmark.step = 1e-300", || {
-        parameter_case(&[("newmark.step", 1e-300)], Some(2), "newmark.step")
-    }),
-    ("alpha = 1e60", || {
-        parameter_case(&[("alpha", 1e60)], None, "alpha")
-    }),
-    ("cushion.k = 1e100", || cushion_case("cushion.k")),
-    ("cushion.c = 1e100", || cushion_case("cushion.c")),
-    ("Head.m = 1e-39", || {
-        parameter_case(&[("Head.m", 1e-39)], None, "Head.m")
-    }),
-    ("Head.m = 1e-300", || {
-        parameter_case(&[("Head.m", 1e-300)], None, "Head.m")
-    }),
-    ("L5_S1.k = 1e100", || {
-        parameter_case(&[("L5_S1.k", 1e100)], None, "L5_S1.k")
-    }),
-    ("beta = 1e100", || {
-        parameter_case(&[("beta", 1e100)], None, "beta")
-    }),
-    ("gravity = 1.79e308 (1.8e308 overflows to inf)", || {
-        parameter_case(&[("gravity", 1.79e308)], None, "gravity")
-    }),
-    ("seat_acceleration = 1e308", seat_acceleration_1e308),
-    ("Head_C1.k = 1e12 with Head.m = 1e-6", stiff_head),
-    (
-        "startTime 1.7e9, communication point 0.5 s off",
-        late_start_offset,
-    ),
-    ("startTime 1e15, points start + k·h, time advances", || {
-        late_start(false)
-    }),
-    (
-        "startTime 1e15, points from the FMU's time, time advances",
-        || late_start(true),
-    ),
-    ("whitespace-only instanceName", blank_instance_name),
-    ("unknown log category: a warning", unknown_log_category),
-    ("NULL allocateMemory/freeMemory", null_memory_functions),
-    (
-        "non-UTF-8 fmuResourceLocation: a warning",
-        non_utf8_resources,
-    ),
-    (
-        "logger frees the instance in its error callback",
-        logger_frees_instance,
-    ),
-    ("fmi2SetDebugLogging nCategories = 2^34", huge_categories),
-    (
-        "fmi2GetRealOutputDerivatives nvr = 2^34",
-        huge_output_derivatives,
-    ),
-    (
-        "fmi2GetDirectionalDerivative nUnknown = 2^30",
-        huge_directional,
-    ),
-];
+fn cases() -> Vec<Case> {
+    let mut cases = both_versions! {
+        "step h = 10 s reaches the quasi-static state" => long_step(10.0, false);
+        "step h = 1000 s" => long_step(1e3, false);
+        "step h = 1000 s up to stopTime" => long_step(1e3, true);
+        "step h = 1e6 s" => long_step(1e6, false);
+        "step h = 1e6 s up to stopTime" => long_step(1e6, true);
+        "step h = 1e17 s" => long_step(1e17, false);
+        "step h = 1e17 s up to stopTime" => long_step(1e17, true);
+        "step h = NaN" => bad_step(f64::NAN);
+        "step h = inf" => bad_step(f64::INFINITY);
+        "step h = -1e-3" => bad_step(-1e-3);
+        "step h = 0" => bad_step(0.0);
+        "newmark.step = 1e-300" =>
+            parameter_case(&[("newmark.step", 1e-300)], Some(2), "newmark.step");
+        "alpha = 1e60" => parameter_case(&[("alpha", 1e60)], None, "alpha");
+        "alpha = NaN" => parameter_case(&[("alpha", f64::NAN)], None, "alpha");
+        "cushion.k = 1e100" => cushion_case("cushion.k");
+        "cushion.c = 1e100" => cushion_case("cushion.c");
+        "Head.m = 1e-39" => parameter_case(&[("Head.m", 1e-39)], None, "Head.m");
+        "Head.m = 1e-300" => parameter_case(&[("Head.m", 1e-300)], None, "Head.m");
+        "Head.m = -inf" => parameter_case(&[("Head.m", f64::NEG_INFINITY)], None, "Head.m");
+        "L5_S1.k = 1e100" => parameter_case(&[("L5_S1.k", 1e100)], None, "L5_S1.k");
+        "beta = 1e100" => parameter_case(&[("beta", 1e100)], None, "beta");
+        "gravity = 1.79e308 (1.8e308 overflows to inf)" =>
+            parameter_case(&[("gravity", 1.79e308)], None, "gravity");
+        "seat_acceleration = 1e308" => seat_acceleration(1e308);
+        "seat_acceleration = NaN" => seat_acceleration(f64::NAN);
+        "seat_acceleration = -inf" => seat_acceleration(f64::NEG_INFINITY);
+        "Head_C1.k = 1e12 with Head.m = 1e-6" => stiff_head();
+        "startTime 1.7e9, communication point 0.5 s off" => late_start_offset();
+        "startTime 1e15, points start + k·h, time advances" => late_start(false);
+        "startTime 1e15, points from the FMU's time, time advances" => late_start(true);
+        "startTime NaN" => bad_experiment(f64::NAN, None, "startTime");
+        "startTime inf" => bad_experiment(f64::INFINITY, None, "startTime");
+        "stopTime before startTime" => bad_experiment(1.0, Some(0.5), "stopTime");
+        "stopTime NaN" => bad_experiment(0.0, Some(f64::NAN), "stopTime");
+        "whitespace-only instanceName" => bad_instantiation(c" \t ", Some(GUID), "instanceName");
+        "another FMU's GUID / instantiationToken" => bad_instantiation(
+            c"spine", Some("{00000000-0000-0000-0000-000000000000}"), "");
+        "NULL GUID / instantiationToken" => bad_instantiation(c"spine", None, "");
+        "unknown value reference" => unknown_value_reference();
+        "unknown log category: a warning" => unknown_log_category();
+        "non-UTF-8 resource location: a warning" => non_utf8_resources();
+        "logger frees the instance in its error callback" => logger_frees_instance();
+        "SetDebugLogging nCategories = 2^34" => huge_categories();
+        "output derivatives nvr = 2^34" => huge_output_derivatives();
+        "GetDirectionalDerivative nUnknown = 2^30" => huge_directional();
+    };
+    cases.extend_from_slice(&[
+        (
+            "FMI 2.0: NULL allocateMemory/freeMemory",
+            null_memory_functions as fn() -> Verdict,
+        ),
+        ("FMI 3.0: eventModeUsed = true", event_mode_used),
+        (
+            "FMI 3.0: nRequiredIntermediateVariables = 1",
+            required_intermediate,
+        ),
+        (
+            "FMI 3.0: fmi3InstantiateScheduledExecution",
+            scheduled_execution,
+        ),
+        (
+            "FMI 3.0: nValues other than nValueReferences",
+            value_count_mismatch,
+        ),
+        ("FMI 3.0: nSeed other than nKnowns", seed_count_mismatch),
+    ]);
+    cases
+}
+
+// ------------------------------------------------------------------------------------------
+// The two versions
+
+/// The status codes both versions share (fmi2Status and fmi3Status).
+const OK: u32 = fmi2OK;
+const WARNING: u32 = fmi2Warning;
+const ERROR: u32 = fmi2Error;
+const _: () = assert!(
+    fmi2OK == fmi3OK
+        && fmi2Warning == fmi3Warning
+        && fmi2Discard == fmi3Discard
+        && fmi2Error == fmi3Error
+        && fmi2Fatal == fmi3Fatal
+);
+
+/// The calls the cases make, through one FMI version's functions (a Co-Simulation instance).
+trait Version: Sized {
+    /// The prefix of the function names: "fmi2" or "fmi3".
+    const PREFIX: &str;
+    /// An instance with valid arguments.
+    fn co_simulation() -> Self;
+    /// An instance, or the messages logged when it is refused.
+    fn instantiate(
+        name: &CStr,
+        guid: Option<&CStr>,
+        resources: Option<&CStr>,
+    ) -> Result<Self, Vec<(u32, String)>>;
+    /// FMI 2.0's fmi2SetupExperiment and fmi2EnterInitializationMode; FMI 3.0's
+    /// fmi3EnterInitializationMode.
+    fn enter_init(&self, start: f64, stop: Option<f64>) -> u32;
+    fn exit_init(&self) -> u32;
+    fn reset(&self) -> u32;
+    fn set_real(&self, name: &str, value: f64) -> u32;
+    fn set_raw(&self, vr: u32, value: f64) -> u32;
+    fn set_solver(&self, solver: i32) -> u32;
+    fn set_cushion(&self, on: bool) -> u32;
+    fn do_step(&self, t: f64, h: f64) -> u32;
+    /// The values, asserting the call succeeds.
+    fn get_reals(&self, vrs: &[u32]) -> Vec<f64>;
+    fn last_successful_time(&self) -> f64;
+    fn messages(&self) -> Vec<(u32, String)>;
+    unsafe fn set_debug_logging(&self, on: bool, n: usize, categories: *const *const c_char)
+    -> u32;
+    unsafe fn output_derivatives(
+        &self,
+        vrs: *const u32,
+        n: usize,
+        orders: *const i32,
+        values: *mut f64,
+    ) -> u32;
+    unsafe fn directional(
+        &self,
+        unknowns: *const u32,
+        n: usize,
+        known: &u32,
+        seed: &f64,
+        results: *mut f64,
+    ) -> u32;
+    /// An instance whose logger frees it on its first error (the logger's environment is
+    /// `freeing`, which it reads the instance from).
+    fn with_freeing_logger(freeing: &Freeing) -> *mut c_void;
+    /// fmi2FreeInstance or fmi3FreeInstance.
+    unsafe fn free(c: *mut c_void);
+    /// Sets an unknown value reference on a raw instance: an error.
+    unsafe fn set_unknown(c: *mut c_void) -> u32;
+
+    fn get_real(&self, name: &str) -> f64 {
+        self.get_reals(&[vr(name)])[0]
+    }
+
+    fn errors(&self) -> Vec<String> {
+        let messages = self.messages();
+        messages
+            .into_iter()
+            .filter(|m| m.0 == ERROR)
+            .map(|m| m.1)
+            .collect()
+    }
+
+    fn initialize(&self) {
+        assert_eq!(self.enter_init(0.0, None), OK, "{:?}", self.errors());
+        assert_eq!(self.exit_init(), OK, "{:?}", self.errors());
+    }
+}
+
+impl Version for Fmu {
+    const PREFIX: &str = "fmi2";
+    fn co_simulation() -> Self {
+        Fmu::new(false)
+    }
+    fn instantiate(
+        name: &CStr,
+        guid: Option<&CStr>,
+        resources: Option<&CStr>,
+    ) -> Result<Self, Vec<(u32, String)>> {
+        let (fmu, recorder) =
+            Fmu::try_new_raw(name, fmi2CoSimulation, guid, resources, false, |_| {});
+        fmu.ok_or_else(|| {
+            let messages = recorder.messages.lock().unwrap();
+            messages
+                .iter()
+                .map(|m| (m.status, m.text.clone()))
+                .collect()
+        })
+    }
+    fn enter_init(&self, start: f64, stop: Option<f64>) -> u32 {
+        match self.setup(start, stop) {
+            fmi2OK => Fmu::enter_init(self),
+            refused => refused,
+        }
+    }
+    fn exit_init(&self) -> u32 {
+        Fmu::exit_init(self)
+    }
+    fn reset(&self) -> u32 {
+        Fmu::reset(self)
+    }
+    fn set_real(&self, name: &str, value: f64) -> u32 {
+        Fmu::set_real(self, name, value)
+    }
+    fn set_raw(&self, vr: u32, value: f64) -> u32 {
+        unsafe { fmi2SetReal(self.c, &vr, 1, &value) }
+    }
+    fn set_solver(&self, solver: i32) -> u32 {
+        self.set_integer("solver", solver)
+    }
+    fn set_cushion(&self, on: bool) -> u32 {
+        self.set_boolean("cushion", on)
+    }
+    fn do_step(&self, t: f64, h: f64) -> u32 {
+        Fmu::do_step(self, t, h)
+    }
+    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
+        Fmu::get_reals(self, vrs)
+    }
+    fn last_successful_time(&self) -> f64 {
+        let mut time = f64::NAN;
+        let status = unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut time) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        time
+    }
+    fn messages(&self) -> Vec<(u32, String)> {
+        let messages = Fmu::messages(self);
+        messages.into_iter().map(|m| (m.status, m.text)).collect()
+    }
+    unsafe fn set_debug_logging(
+        &self,
+        on: bool,
+        n: usize,
+        categories: *const *const c_char,
+    ) -> u32 {
+        unsafe { fmi2SetDebugLogging(self.c, on as fmi2Boolean, n, categories) }
+    }
+    unsafe fn output_derivatives(
+        &self,
+        vrs: *const u32,
+        n: usize,
+        orders: *const i32,
+        values: *mut f64,
+    ) -> u32 {
+        unsafe { fmi2GetRealOutputDerivatives(self.c, vrs, n, orders, values) }
+    }
+    unsafe fn directional(
+        &self,
+        unknowns: *const u32,
+        n: usize,
+        known: &u32,
+        seed: &f64,
+        results: *mut f64,
+    ) -> u32 {
+        unsafe { fmi2GetDirectionalDerivative(self.c, unknowns, n, known, 1, seed, results) }
+    }
+    fn with_freeing_logger(freeing: &Freeing) -> *mut c_void {
+        type Fixed = unsafe extern "C" fn(
+            fmi2ComponentEnvironment,
+            fmi2String,
+            fmi2Status,
+            fmi2String,
+            fmi2String,
+            *const c_char,
+        );
+        unsafe extern "C" fn logger(
+            env: fmi2ComponentEnvironment,
+            _instance: fmi2String,
+            status: fmi2Status,
+            _category: fmi2String,
+            _format: fmi2String,
+            _argument: *const c_char,
+        ) {
+            unsafe { free_on_error(env, status) }
+        }
+        // SAFETY: as in fmi_support::callbacks (one pointer argument after the format).
+        let logger = unsafe {
+            std::mem::transmute::<
+                Fixed,
+                unsafe extern "C" fn(
+                    fmi2ComponentEnvironment,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(logger)
+        };
+        let recorder = Recorder::default();
+        let mut callbacks = callbacks(&recorder);
+        callbacks.logger = Some(logger);
+        callbacks.componentEnvironment = freeing as *const Freeing as *mut c_void;
+        let guid = CString::new(GUID).unwrap();
+        unsafe {
+            fmi2Instantiate(
+                c"spine".as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                fmi2False,
+                fmi2False,
+            )
+        }
+    }
+    unsafe fn free(c: *mut c_void) {
+        unsafe { fmi2FreeInstance(c) }
+    }
+    unsafe fn set_unknown(c: *mut c_void) -> u32 {
+        let (bad, v) = (1_000_000u32, 0.0);
+        unsafe { fmi2SetReal(c, &bad, 1, &v) }
+    }
+}
+
+impl Version for Fmu3 {
+    const PREFIX: &str = "fmi3";
+    fn co_simulation() -> Self {
+        Fmu3::new(false)
+    }
+    fn instantiate(
+        name: &CStr,
+        guid: Option<&CStr>,
+        resources: Option<&CStr>,
+    ) -> Result<Self, Vec<(u32, String)>> {
+        // The token NULL rather than the FMU's own when `guid` is None.
+        let token = guid.unwrap_or(c"");
+        let recorder = Box::<fmi_support::fmi3::Recorder>::default();
+        let args = Instantiation {
+            name,
+            token: Some(token),
+            resources,
+            ..Instantiation::default()
+        };
+        let instance = if guid.is_some() {
+            fmi_support::fmi3::instantiate(&args, &recorder)
+        } else {
+            unsafe {
+                fmi3InstantiateCoSimulation(
+                    name.as_ptr(),
+                    std::ptr::null(),
+                    std::ptr::null(),
+                    false,
+                    false,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    recorder.environment(),
+                    Some(fmi_support::fmi3::record),
+                    None,
+                )
+            }
+        };
+        if instance.is_null() {
+            let messages = recorder.messages.lock().unwrap();
+            return Err(messages
+                .iter()
+                .map(|m| (m.status, m.text.clone()))
+                .collect());
+        }
+        Ok(Fmu3 {
+            instance,
+            recorder,
+            model_exchange: false,
+        })
+    }
+    fn enter_init(&self, start: f64, stop: Option<f64>) -> u32 {
+        Fmu3::enter_init(self, start, stop)
+    }
+    fn exit_init(&self) -> u32 {
+        Fmu3::exit_init(self)
+    }
+    fn reset(&self) -> u32 {
+        unsafe { fmi3Reset(self.instance) }
+    }
+    fn set_real(&self, name: &str, value: f64) -> u32 {
+        self.set(vr(name), value)
+    }
+    fn set_raw(&self, vr: u32, value: f64) -> u32 {
+        self.set(vr, value)
+    }
+    fn set_solver(&self, solver: i32) -> u32 {
+        unsafe { fmi3SetInt64(self.instance, &vr("solver"), 1, &(solver as i64), 1) }
+    }
+    fn set_cushion(&self, on: bool) -> u32 {
+        unsafe { fmi3SetBoolean(self.instance, &vr("cushion"), 1, &on, 1) }
+    }
+    fn do_step(&self, t: f64, h: f64) -> u32 {
+        let (status, last) = self.step(t, h);
+        if status <= fmi3Discard && !last.is_finite() {
+            // Reported as an error of the call: lastSuccessfulTime must be a time.
+            return fmi3Fatal;
+        }
+        status
+    }
+    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
+        self.get(vrs)
+    }
+    fn last_successful_time(&self) -> f64 {
+        self.get(&[TIME.value_reference])[0]
+    }
+    fn messages(&self) -> Vec<(u32, String)> {
+        let messages = Fmu3::messages(self);
+        messages.into_iter().map(|m| (m.status, m.text)).collect()
+    }
+    unsafe fn set_debug_logging(
+        &self,
+        on: bool,
+        n: usize,
+        categories: *const *const c_char,
+    ) -> u32 {
+        unsafe { fmi3SetDebugLogging(self.instance, on, n, categories) }
+    }
+    unsafe fn output_derivatives(
+        &self,
+        vrs: *const u32,
+        n: usize,
+        orders: *const i32,
+        values: *mut f64,
+    ) -> u32 {
+        unsafe { fmi3GetOutputDerivatives(self.instance, vrs, n, orders, values, n) }
+    }
+    unsafe fn directional(
+        &self,
+        unknowns: *const u32,
+        n: usize,
+        known: &u32,
+        seed: &f64,
+        results: *mut f64,
+    ) -> u32 {
+        unsafe {
+            fmi3GetDirectionalDerivative(self.instance, unknowns, n, known, 1, seed, 1, results, n)
+        }
+    }
+    fn with_freeing_logger(freeing: &Freeing) -> *mut c_void {
+        unsafe extern "C" fn logger(
+            env: fmi3InstanceEnvironment,
+            status: fmi3Status,
+            _category: fmi3String,
+            _message: fmi3String,
+        ) {
+            unsafe { free_on_error(env, status) }
+        }
+        let guid = CString::new(GUID).unwrap();
+        unsafe {
+            fmi3InstantiateCoSimulation(
+                c"spine".as_ptr(),
+                guid.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                freeing as *const Freeing as *mut c_void,
+                Some(logger),
+                None,
+            )
+        }
+    }
+    unsafe fn free(c: *mut c_void) {
+        unsafe { fmi3FreeInstance(c) }
+    }
+    unsafe fn set_unknown(c: *mut c_void) -> u32 {
+        let (bad, v) = (1_000_000u32, 0.0);
+        unsafe { fmi3SetFloat64(c, &bad, 1, &v, 1) }
+    }
+}
 
 // ------------------------------------------------------------------------------------------
 // Helpers
 
-/// What a call did: went through (fmi2OK), or was refused with an error naming `name`.
+/// What a call did: went through (OK), or was refused with an error naming `name`.
 enum Went {
     Through,
     Refused,
 }
 
-fn expect(fmu: &Fmu, status: fmi2Status, call: &str, name: &str) -> Result<Went, String> {
+fn expect<V: Version>(fmu: &V, status: u32, call: &str, name: &str) -> Result<Went, String> {
+    let call = format!("{}{call}", V::PREFIX);
     match status {
-        fmi2OK => Ok(Went::Through),
-        fmi2Error => {
+        OK => Ok(Went::Through),
+        ERROR => {
             let errors = fmu.errors();
-            if errors.iter().any(|e| e.contains(name)) {
-                Ok(Went::Refused)
-            } else {
-                Err(format!("{call} refused without naming {name}: {errors:?}"))
+            if !errors.iter().any(|e| e.contains(name)) {
+                return Err(format!("{call} refused without naming {name}: {errors:?}"));
             }
+            recovers(fmu).map_err(|e| format!("after {call} was refused: {e}"))?;
+            Ok(Went::Refused)
         }
         s => Err(format!("{call} returned status {s}: {:?}", fmu.messages())),
     }
+}
+
+/// After an error: a reset brings the instance back to its start values, and it runs.
+fn recovers<V: Version>(fmu: &V) -> Verdict {
+    let status = fmu.reset();
+    if status != OK {
+        return Err(format!("reset: status {status}: {:?}", fmu.errors()));
+    }
+    let ran = [
+        fmu.enter_init(0.0, None),
+        fmu.exit_init(),
+        fmu.set_real("seat_acceleration", 50.0),
+        fmu.do_step(0.0, 1e-3),
+    ];
+    if ran.iter().any(|&s| s != OK) {
+        return Err(format!(
+            "after a reset, a step at the start values: statuses {ran:?}: {:?}",
+            fmu.errors()
+        ));
+    }
+    all_finite(fmu, "after a reset and a step")
 }
 
 /// Propagates a refusal as the (passing) end of the case.
@@ -129,7 +558,7 @@ macro_rules! go {
     };
 }
 
-fn all_finite(fmu: &Fmu, when: &str) -> Verdict {
+fn all_finite<V: Version>(fmu: &V, when: &str) -> Verdict {
     let vrs: Vec<u32> = variables()
         .iter()
         .filter(|v| v.kind == spine_ejection::fmi2::interface::Kind::Real)
@@ -139,7 +568,7 @@ fn all_finite(fmu: &Fmu, when: &str) -> Verdict {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(k) => Err(format!(
-            "{when}: {} = {} under fmi2OK",
+            "{when}: {} = {} under OK",
             variables()
                 .iter()
                 .find(|v| v.value_reference == vrs[k])
@@ -178,19 +607,13 @@ fn start_of(name: &str) -> f64 {
 
 /// A held seat acceleration and one step of `h`: refused naming the step, or the quasi-static
 /// state (disc j carries the inertia of everything above it; the head moves with the seat).
-fn long_step(h: f64, stop_time: bool) -> Verdict {
-    let fmu = Fmu::new(false);
-    assert_eq!(fmu.setup(0.0, stop_time.then_some(h)), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK);
+fn long_step<V: Version>(h: f64, stop_time: bool) -> Verdict {
+    let fmu = V::co_simulation();
+    assert_eq!(fmu.enter_init(0.0, stop_time.then_some(h)), OK);
+    assert_eq!(fmu.exit_init(), OK);
     let a = 50.0;
-    assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
-    go!(
-        fmu,
-        fmu.do_step(0.0, h),
-        "fmi2DoStep",
-        "communicationStepSize"
-    );
+    assert_eq!(fmu.set_real("seat_acceleration", a), OK);
+    go!(fmu, fmu.do_step(0.0, h), "DoStep", "communicationStepSize");
     all_finite(&fmu, "after the step")?;
     for (j, disc) in spine_ejection::subject::DISC_NAMES.iter().enumerate() {
         let k = start_of(&format!("{disc}.k"));
@@ -210,75 +633,81 @@ fn long_step(h: f64, stop_time: bool) -> Verdict {
     close("DRI", fmu.get_real("DRI"), a / 9.80665, 1e-6)
 }
 
+/// A step size that is no step: refused, naming it.
+fn bad_step<V: Version>(h: f64) -> Verdict {
+    let fmu = V::co_simulation();
+    fmu.initialize();
+    let status = fmu.do_step(0.0, h);
+    if status != ERROR {
+        return Err(format!("DoStep with h = {h}: status {status}, not refused"));
+    }
+    expect(&fmu, status, "DoStep", "communicationStepSize").map(|_| ())
+}
+
 /// Sets parameters (and the solver), initialises and runs the paper's pulse for 20 ms on 1 ms
 /// steps: refused naming `name`, or finite and, for the exact solver, matching the core.
-fn parameter_case(reals: &[(&str, f64)], solver: Option<i32>, name: &str) -> Verdict {
-    let fmu = Fmu::new(false);
+fn parameter_case<V: Version>(reals: &[(&str, f64)], solver: Option<i32>, name: &str) -> Verdict {
+    let fmu = V::co_simulation();
     if let Some(s) = solver {
-        assert_eq!(fmu.set_integer("solver", s), fmi2OK);
+        assert_eq!(fmu.set_solver(s), OK);
     }
     for &(p, v) in reals {
-        go!(fmu, fmu.set_real(p, v), "fmi2SetReal", name);
+        go!(fmu, fmu.set_real(p, v), "SetReal", name);
     }
     run_pulse(&fmu, name)
 }
 
-fn cushion_case(name: &str) -> Verdict {
-    let fmu = Fmu::new(false);
-    assert_eq!(fmu.set_boolean("cushion", true), fmi2OK);
-    go!(fmu, fmu.set_real(name, 1e100), "fmi2SetReal", name);
+fn cushion_case<V: Version>(name: &str) -> Verdict {
+    let fmu = V::co_simulation();
+    assert_eq!(fmu.set_cushion(true), OK);
+    go!(fmu, fmu.set_real(name, 1e100), "SetReal", name);
     run_pulse(&fmu, name)
 }
 
-fn run_pulse(fmu: &Fmu, name: &str) -> Verdict {
-    assert_eq!(fmu.setup(0.0, None), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
-    go!(fmu, fmu.exit_init(), "fmi2ExitInitializationMode", name);
+fn run_pulse<V: Version>(fmu: &V, name: &str) -> Verdict {
+    assert_eq!(fmu.enter_init(0.0, None), OK);
+    go!(*fmu, fmu.exit_init(), "ExitInitializationMode", name);
     let pulse = paper_pulse();
     let h = 1e-3;
     for k in 0..20 {
         let t = k as f64 * h;
         go!(
-            fmu,
+            *fmu,
             fmu.set_real("seat_acceleration", pulse.right_value(t)),
-            "fmi2SetReal",
+            "SetReal",
             name
         );
-        go!(fmu, fmu.do_step(t, h), "fmi2DoStep", name);
+        go!(*fmu, fmu.do_step(t, h), "DoStep", name);
         all_finite(fmu, &format!("step {k}"))?;
     }
     Ok(())
 }
 
-fn seat_acceleration_1e308() -> Verdict {
-    let fmu = Fmu::new(false);
+fn seat_acceleration<V: Version>(a: f64) -> Verdict {
+    let fmu = V::co_simulation();
     fmu.initialize();
     let name = "seat_acceleration";
-    go!(fmu, fmu.set_real(name, 1e308), "fmi2SetReal", name);
-    go!(fmu, fmu.do_step(0.0, 1e-3), "fmi2DoStep", name);
+    go!(fmu, fmu.set_real(name, a), "SetReal", name);
+    go!(fmu, fmu.do_step(0.0, 1e-3), "DoStep", name);
     all_finite(&fmu, "after the step")
 }
 
 /// A stiff, light head: the head's disc carries the head's own inertia (momentum balance of
 /// the head, Head.force = Head_C1.force), whatever h, and its compression is the quasi-static
 /// m·a/k once the transient of the 1 GHz mode has died out.
-fn stiff_head() -> Verdict {
+fn stiff_head<V: Version>() -> Verdict {
     let mut compressions = Vec::new();
     for h in [1e-3f64, 5e-4] {
-        let fmu = Fmu::new(false);
+        let fmu = V::co_simulation();
         let name = "Head_C1.k";
-        go!(fmu, fmu.set_real("Head_C1.k", 1e12), "fmi2SetReal", name);
-        go!(fmu, fmu.set_real("Head.m", 1e-6), "fmi2SetReal", "Head.m");
-        assert_eq!(fmu.setup(0.0, None), fmi2OK);
-        assert_eq!(fmu.enter_init(), fmi2OK);
-        if let Went::Refused = expect(&fmu, fmu.exit_init(), "fmi2ExitInitializationMode", "Head")?
-        {
-            return Ok(());
-        }
+        go!(fmu, fmu.set_real("Head_C1.k", 1e12), "SetReal", name);
+        go!(fmu, fmu.set_real("Head.m", 1e-6), "SetReal", "Head.m");
+        assert_eq!(fmu.enter_init(0.0, None), OK);
+        go!(fmu, fmu.exit_init(), "ExitInitializationMode", "Head");
         let steps = (0.1 / h).round() as usize;
         for k in 0..steps {
-            assert_eq!(fmu.set_real("seat_acceleration", 100.0), fmi2OK);
-            go!(fmu, fmu.do_step(k as f64 * h, h), "fmi2DoStep", "Head");
+            assert_eq!(fmu.set_real("seat_acceleration", 100.0), OK);
+            go!(fmu, fmu.do_step(k as f64 * h, h), "DoStep", "Head");
         }
         all_finite(&fmu, "at 0.1 s")?;
         let quasi_static = 1e-6 * fmu.get_real("head_acceleration") / 1e12;
@@ -299,64 +728,56 @@ fn stiff_head() -> Verdict {
     )
 }
 
-fn late_start_offset() -> Verdict {
-    let fmu = Fmu::new(false);
+fn late_start_offset<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
     let start = 1.7e9;
-    assert_eq!(fmu.setup(start, None), fmi2OK);
-    assert_eq!(fmu.enter_init(), fmi2OK);
-    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(fmu.enter_init(start, None), OK);
+    assert_eq!(fmu.exit_init(), OK);
     let status = fmu.do_step(start + 0.5, 1e-3);
-    if status != fmi2Error {
+    if status != ERROR {
         return Err(format!(
-            "fmi2DoStep at {} while the FMU is at {start}: status {status}, not refused",
+            "DoStep at {} while the FMU is at {start}: status {status}, not refused",
             start + 0.5
         ));
     }
-    expect(&fmu, status, "fmi2DoStep", "currentCommunicationPoint").map(|_| ())
+    expect(&fmu, status, "DoStep", "currentCommunicationPoint").map(|_| ())
 }
 
 /// At startTime 1e15 (one ulp is 0.125 s) a 1 ms step does not change a time of 1e15 + t: the
 /// FMU must keep its elapsed time apart from the start time, so that its time advances (to
 /// within an ulp of start + elapsed) and the physics is that of startTime 0, whether the
 /// importer computes its communication points as start + k·h (FMPy) or takes them from the
-/// FMU's last successful time.
-fn late_start(from_fmu_time: bool) -> Verdict {
+/// FMU's last successful time (FMI 3.0: its `time` variable).
+fn late_start<V: Version>(from_fmu_time: bool) -> Verdict {
     const STEPS: usize = 1000;
     let h = 1e-3;
-    let last_successful_time = |fmu: &Fmu| {
-        let mut time = f64::NAN;
-        let status = unsafe { fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut time) };
-        assert_eq!(status, fmi2OK, "{:?}", fmu.errors());
-        time
-    };
     let run = |start: f64| -> Result<Vec<Vec<f64>>, String> {
-        let fmu = Fmu::new(false);
-        assert_eq!(fmu.setup(start, None), fmi2OK);
-        assert_eq!(fmu.enter_init(), fmi2OK);
-        assert_eq!(fmu.exit_init(), fmi2OK);
+        let fmu = V::co_simulation();
+        assert_eq!(fmu.enter_init(start, None), OK);
+        assert_eq!(fmu.exit_init(), OK);
         let pulse = paper_pulse();
         let mut history = Vec::new();
         for k in 0..STEPS {
             let elapsed = k as f64 * h;
             assert_eq!(
                 fmu.set_real("seat_acceleration", pulse.right_value(elapsed)),
-                fmi2OK
+                OK
             );
             let t = if from_fmu_time {
-                last_successful_time(&fmu)
+                fmu.last_successful_time()
             } else {
                 start + elapsed
             };
             let status = fmu.do_step(t, h);
-            if status != fmi2OK {
+            if status != OK {
                 return Err(format!(
-                    "fmi2DoStep({t}, {h}) at step {k}: status {status}: {:?}",
+                    "DoStep({t}, {h}) at step {k}: status {status}: {:?}",
                     fmu.errors()
                 ));
             }
             history.push(fmu.get_reals(&output_vrs()));
         }
-        let time = last_successful_time(&fmu);
+        let time = fmu.last_successful_time();
         let expected = start + STEPS as f64 * h;
         let ulp = f64::from_bits(expected.to_bits() + 1) - expected;
         if (time - expected).abs() > 2.0 * ulp + 1e-12 {
@@ -379,45 +800,72 @@ fn late_start(from_fmu_time: bool) -> Verdict {
     }
 }
 
-fn blank_instance_name() -> Verdict {
-    let (fmu, recorder) = Fmu::try_new(" \t ", fmi2CoSimulation, GUID, None, false, |_| {});
-    if fmu.is_some() {
-        return Err("an instanceName of white space only was accepted".into());
+/// A start or stop time that is no time: refused by the call that takes it, naming it.
+fn bad_experiment<V: Version>(start: f64, stop: Option<f64>, name: &str) -> Verdict {
+    let fmu = V::co_simulation();
+    let status = fmu.enter_init(start, stop);
+    if status != ERROR {
+        return Err(format!(
+            "startTime {start}, stopTime {stop:?}: status {status}, not refused"
+        ));
     }
-    let messages = recorder.messages.lock().unwrap();
-    if messages
-        .iter()
-        .any(|m| m.status == fmi2Error && m.text.contains("instanceName"))
-    {
-        Ok(())
+    let call = if V::PREFIX == "fmi2" {
+        "SetupExperiment"
     } else {
-        Err(format!("refused without naming instanceName: {messages:?}"))
+        "EnterInitializationMode"
+    };
+    expect(&fmu, status, call, name).map(|_| ())
+}
+
+/// Refused: a NULL instance and an error logged naming `name`.
+fn bad_instantiation<V: Version>(name: &CStr, guid: Option<&str>, needle: &str) -> Verdict {
+    let guid = guid.map(|g| CString::new(g).unwrap());
+    match V::instantiate(name, guid.as_deref(), None) {
+        Ok(_) => Err(format!("instantiated with name {name:?} and GUID {guid:?}")),
+        Err(messages)
+            if messages
+                .iter()
+                .any(|m| m.0 == ERROR && m.1.contains(needle)) =>
+        {
+            Ok(())
+        }
+        Err(messages) => Err(format!("refused without naming `{needle}`: {messages:?}")),
     }
 }
 
-fn unknown_log_category() -> Verdict {
-    let fmu = Fmu::new(false);
+/// Refused, naming the value reference; the instance then comes back with a reset.
+fn unknown_value_reference<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
+    fmu.initialize();
+    let status = fmu.set_raw(1_000_000, 1.0);
+    if status != ERROR {
+        return Err(format!("status {status}, not refused"));
+    }
+    expect(&fmu, status, "SetReal", "1000000").map(|_| ())
+}
+
+fn unknown_log_category<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
     let names = [c"logNonsense".as_ptr()];
-    let status = unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, names.as_ptr()) };
-    if status != fmi2Warning {
+    let status = unsafe { fmu.set_debug_logging(true, 1, names.as_ptr()) };
+    if status != WARNING {
         return Err(format!(
-            "fmi2SetDebugLogging with an unknown category: status {status}, expected \
-             fmi2Warning: {:?}",
+            "SetDebugLogging with an unknown category: status {status}, expected a warning: {:?}",
             fmu.messages()
         ));
     }
     if !fmu
         .messages()
         .iter()
-        .any(|m| m.status == fmi2Warning && m.text.contains("logNonsense"))
+        .any(|m| m.0 == WARNING && m.1.contains("logNonsense"))
     {
         return Err(format!(
             "no warning naming the category: {:?}",
             fmu.messages()
         ));
     }
-    // Not in the Error state: the instance goes on.
-    if fmu.setup(0.0, None) != fmi2OK {
+    // Not refused: the instance goes on.
+    if fmu.enter_init(0.0, None) != OK {
         return Err(format!(
             "the instance is unusable afterwards: {:?}",
             fmu.errors()
@@ -450,48 +898,157 @@ fn null_memory_functions() -> Verdict {
     }
 }
 
-fn non_utf8_resources() -> Verdict {
-    let (fmu, recorder) = Fmu::try_new_raw(
+/// The FMU reads no resources: a location that is not UTF-8 is warned about, not refused.
+fn non_utf8_resources<V: Version>() -> Verdict {
+    let guid = CString::new(GUID).unwrap();
+    let fmu = V::instantiate(
         c"spine",
-        fmi2CoSimulation,
-        Some(&std::ffi::CString::new(GUID).unwrap()),
+        Some(&guid),
         Some(c"file:///tmp/\xff\xfe/resources"),
-        false,
-        |_| {},
-    );
-    let Some(fmu) = fmu else {
-        return Err(format!(
-            "refused: {:?}",
-            recorder.messages.lock().unwrap().clone()
-        ));
-    };
-    if !fmu.messages().iter().any(|m| m.status == fmi2Warning) {
+    )
+    .map_err(|messages| format!("refused: {messages:?}"))?;
+    if !fmu.messages().iter().any(|m| m.0 == WARNING) {
         return Err(format!("no warning: {:?}", fmu.messages()));
     }
     fmu.initialize();
     Ok(())
 }
 
-// --- a logger that frees the instance ------------------------------------------------------
+// --- FMI 3.0's own instantiation arguments --------------------------------------------------
 
-/// The componentEnvironment of [`freeing_logger`]: the instance to free on the first error.
-struct Freeing {
-    instance: Mutex<fmi2Component>,
+/// Refused: a NULL instance and an error logged naming `needle`.
+fn refused_instantiation(args: &Instantiation, needle: &str) -> Verdict {
+    match Fmu3::try_new(args) {
+        Ok(_) => Err("instantiated".into()),
+        Err(recorder) if recorder.errors().iter().any(|e| e.contains(needle)) => Ok(()),
+        Err(recorder) => Err(format!(
+            "refused without naming `{needle}`: {:?}",
+            recorder.messages.lock().unwrap()
+        )),
+    }
 }
 
-unsafe extern "C" fn freeing_logger(
-    env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
-    status: fmi2Status,
-    _category: fmi2String,
-    _format: fmi2String,
-    _argument: *const c_char,
-) {
+/// The FMU declares hasEventMode="false".
+fn event_mode_used() -> Verdict {
+    let args = Instantiation {
+        event_mode_used: true,
+        ..Instantiation::default()
+    };
+    refused_instantiation(&args, "eventModeUsed")
+}
+
+/// The FMU declares providesIntermediateUpdate="false".
+fn required_intermediate() -> Verdict {
+    let args = Instantiation {
+        required_intermediate: &[vr("L5_S1.force")],
+        ..Instantiation::default()
+    };
+    refused_instantiation(&args, "intermediate")
+}
+
+fn scheduled_execution() -> Verdict {
+    let recorder = Box::<fmi_support::fmi3::Recorder>::default();
+    let guid = CString::new(GUID).unwrap();
+    let instance = unsafe {
+        fmi3InstantiateScheduledExecution(
+            c"spine".as_ptr(),
+            guid.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            recorder.environment(),
+            Some(fmi_support::fmi3::record),
+            None,
+            None,
+            None,
+        )
+    };
+    if !instance.is_null() {
+        unsafe { fmi3FreeInstance(instance) };
+        return Err("instantiated".into());
+    }
+    if recorder
+        .errors()
+        .iter()
+        .any(|e| e.contains("Scheduled Execution"))
+    {
+        Ok(())
+    } else {
+        Err(format!(
+            "refused without a reason: {:?}",
+            recorder.messages.lock().unwrap()
+        ))
+    }
+}
+
+/// Every variable is a scalar: a value count other than the reference count is refused by the
+/// getter and the setter, and writes nothing.
+fn value_count_mismatch() -> Verdict {
+    let fmu = Fmu3::new(false);
+    fmu.initialize();
+    let input = vr("seat_acceleration");
+    let values = [1.0, 2.0];
+    let status = unsafe { fmi3SetFloat64(fmu.instance, &input, 1, values.as_ptr(), 2) };
+    if status != ERROR {
+        return Err(format!("fmi3SetFloat64 with nValues 2: status {status}"));
+    }
+    expect(&fmu, status, "SetFloat64", "nValues")?;
+    let fmu = Fmu3::new(false);
+    fmu.initialize();
+    let mut read = [f64::NAN; 2];
+    let status = unsafe { fmi3GetFloat64(fmu.instance, &input, 1, read.as_mut_ptr(), 2) };
+    if status != ERROR {
+        return Err(format!("fmi3GetFloat64 with nValues 2: status {status}"));
+    }
+    if read.iter().any(|v| !v.is_nan()) {
+        return Err(format!("a refused fmi3GetFloat64 wrote {read:?}"));
+    }
+    expect(&fmu, status, "GetFloat64", "nValues").map(|_| ())
+}
+
+fn seed_count_mismatch() -> Verdict {
+    let fmu = Fmu3::new(false);
+    fmu.initialize();
+    let (unknown, known) = (vr("L5_S1.force"), vr("seat_acceleration"));
+    let seeds = [1.0, 1.0];
+    let mut sensitivity = [f64::NAN; 1];
+    let status = unsafe {
+        fmi3GetDirectionalDerivative(
+            fmu.instance,
+            &unknown,
+            1,
+            &known,
+            1,
+            seeds.as_ptr(),
+            2,
+            sensitivity.as_mut_ptr(),
+            1,
+        )
+    };
+    if status != ERROR {
+        return Err(format!("nSeed 2 for one known: status {status}"));
+    }
+    expect(&fmu, status, "GetDirectionalDerivative", "nValues").map(|_| ())
+}
+
+// --- a logger that frees the instance ------------------------------------------------------
+
+/// The environment of a freeing logger: the instance to free on the first error, and how.
+struct Freeing {
+    instance: Mutex<*mut c_void>,
+    free: unsafe fn(*mut c_void),
+}
+
+/// The body of both versions' freeing loggers.
+///
+/// # Safety
+/// `env` is a [`Freeing`].
+unsafe fn free_on_error(env: *mut c_void, status: u32) {
     let freeing = unsafe { &*(env as *const Freeing) };
-    if status == fmi2Error {
+    if status == ERROR {
         let c = std::mem::replace(&mut *freeing.instance.lock().unwrap(), std::ptr::null_mut());
         if !c.is_null() {
-            unsafe { fmi2FreeInstance(c) };
+            unsafe { (freeing.free)(c) };
         }
     }
 }
@@ -527,54 +1084,18 @@ unsafe impl GlobalAlloc for Quarantine {
 #[global_allocator]
 static ALLOCATOR: Quarantine = Quarantine;
 
-fn logger_frees_instance() -> Verdict {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    );
-    // SAFETY: as in fmi_support::callbacks (one pointer argument after the format).
-    let logger = unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(freeing_logger)
-    };
+fn logger_frees_instance<V: Version>() -> Verdict {
     let freeing = Box::new(Freeing {
         instance: Mutex::new(std::ptr::null_mut()),
+        free: |c| unsafe { V::free(c) },
     });
-    let recorder = Recorder::default();
-    let mut callbacks = callbacks(&recorder);
-    callbacks.logger = Some(logger);
-    callbacks.componentEnvironment = &*freeing as *const Freeing as *mut c_void;
-    let c = unsafe {
-        fmi2Instantiate(
-            c"spine".as_ptr(),
-            fmi2CoSimulation,
-            std::ffi::CString::new(GUID).unwrap().as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            fmi2False,
-            fmi2False,
-        )
-    };
+    let c = V::with_freeing_logger(&freeing);
     assert!(!c.is_null());
     *freeing.instance.lock().unwrap() = c;
     QUARANTINED.lock().unwrap().reserve(4096);
     QUARANTINE_ON.store(true, Ordering::SeqCst);
     // An unknown value reference: an error, logged, and the logger frees the instance.
-    let (bad, v) = (1_000_000u32, 0.0);
-    let status = unsafe { fmi2SetReal(c, &bad, 1, &v) };
+    let status = unsafe { V::set_unknown(c) };
     QUARANTINE_ON.store(false, Ordering::SeqCst);
     let quarantined = std::mem::take(&mut *QUARANTINED.lock().unwrap());
     let mut written = Vec::new();
@@ -594,7 +1115,7 @@ fn logger_frees_instance() -> Verdict {
         Ok(())
     } else {
         Err(format!(
-            "written after fmi2FreeInstance (use after free): {}",
+            "written after FreeInstance (use after free): {}",
             written.join(", ")
         ))
     }
@@ -657,11 +1178,12 @@ fn resident_kib() -> u64 {
 }
 
 /// The call must be refused with a logged error, and use no memory of the order of the count.
-fn refused_flat(fmu: &Fmu, call: &str, f: impl FnOnce() -> fmi2Status) -> Verdict {
+fn refused_flat<V: Version>(fmu: &V, call: &str, f: impl FnOnce() -> u32) -> Verdict {
     let before = resident_kib();
     let status = f();
     let grown = resident_kib().saturating_sub(before);
-    if status != fmi2Error {
+    let call = format!("{}{call}", V::PREFIX);
+    if status != ERROR {
         return Err(format!("{call}: status {status}, not refused"));
     }
     if fmu.errors().is_empty() {
@@ -673,41 +1195,40 @@ fn refused_flat(fmu: &Fmu, call: &str, f: impl FnOnce() -> fmi2Status) -> Verdic
     Ok(())
 }
 
-fn huge_categories() -> Verdict {
-    let fmu = Fmu::new(false);
+fn huge_categories<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
     let n = 1usize << 34;
     // 2^34 category pointers, all NULL.
-    let categories = Reserved::<fmi2String>::new(n);
-    refused_flat(&fmu, "fmi2SetDebugLogging", || unsafe {
-        fmi2SetDebugLogging(fmu.c, fmi2True, n, categories.p)
+    let categories = Reserved::<*const c_char>::new(n);
+    refused_flat(&fmu, "SetDebugLogging", || unsafe {
+        fmu.set_debug_logging(true, n, categories.p)
     })
 }
 
-fn huge_output_derivatives() -> Verdict {
-    let fmu = Fmu::new(false);
+fn huge_output_derivatives<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
     fmu.initialize();
-    assert_eq!(fmu.do_step(0.0, 1e-3), fmi2OK);
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
     let n = 1usize << 34;
     // Value reference 0 (the input, not an output) and order 0 throughout.
-    let vrs = Reserved::<fmi2ValueReference>::new(n);
-    let orders = Reserved::<fmi2Integer>::new(n);
-    let values = Reserved::<fmi2Real>::new(n);
-    refused_flat(&fmu, "fmi2GetRealOutputDerivatives", || unsafe {
-        fmi2GetRealOutputDerivatives(fmu.c, vrs.p, n, orders.p, values.p)
+    let vrs = Reserved::<u32>::new(n);
+    let orders = Reserved::<i32>::new(n);
+    let values = Reserved::<f64>::new(n);
+    refused_flat(&fmu, "output derivatives", || unsafe {
+        fmu.output_derivatives(vrs.p, n, orders.p, values.p)
     })
 }
 
-fn huge_directional() -> Verdict {
-    let fmu = Fmu::new(false);
+fn huge_directional<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
     fmu.initialize();
     let n = 1usize << 30;
     // Unknown value reference 0 (the input, which is no unknown) throughout.
-    let unknowns = Reserved::<fmi2ValueReference>::new(n);
-    let results = Reserved::<fmi2Real>::new(n);
+    let unknowns = Reserved::<u32>::new(n);
+    let results = Reserved::<f64>::new(n);
     let known = vr("seat_acceleration");
-    let seed = 1.0;
-    refused_flat(&fmu, "fmi2GetDirectionalDerivative", || unsafe {
-        fmi2GetDirectionalDerivative(fmu.c, unknowns.p, n, &known, 1, &seed, results.p)
+    refused_flat(&fmu, "GetDirectionalDerivative", || unsafe {
+        fmu.directional(unknowns.p, n, &known, &1.0, results.p)
     })
 }
 
@@ -717,17 +1238,18 @@ fn huge_directional() -> Verdict {
 #[test]
 #[ignore = "run by hostile_cases_are_refused_or_complete_correctly_within_a_second"]
 fn hostile_child() {
-    run_child_case(CASES);
+    run_child_case(&cases());
 }
 
 #[test]
 fn hostile_cases_are_refused_or_complete_correctly_within_a_second() {
-    let failures = run_cases_in_children("hostile_child", CASES, WITHIN, KILL_AFTER);
+    let cases = cases();
+    let failures = run_cases_in_children("hostile_child", &cases, WITHIN, KILL_AFTER);
     assert!(
         failures.is_empty(),
         "{} of {} hostile cases failed:\n  {}",
         failures.len(),
-        CASES.len(),
+        cases.len(),
         failures.join("\n  ")
     );
 }

@@ -15,7 +15,6 @@ mod fmi_support;
 mod fmi_tables;
 
 use std::ffi::{CStr, CString, c_char};
-use std::sync::Mutex;
 
 use fmi_support::{Fmu, vr};
 use spine_ejection::fmi2::interface::{GUID, STATE_COUNT, Start, by_name};
@@ -465,6 +464,7 @@ mod v2 {
 
 mod v3 {
     use super::*;
+    use crate::fmi_support::fmi3::{Instantiation, Recorder, record};
     use crate::fmi_tables::fmi3::State::*;
     use crate::fmi_tables::fmi3::{F, State, TABLE, allowed, states};
     use spine_ejection::fmi3::*;
@@ -482,57 +482,13 @@ mod v3 {
         }
     }
 
-    /// Messages received by the logger: (status, message).
-    type Log = Mutex<Vec<(fmi3Status, String)>>;
-
-    unsafe extern "C" fn record(
-        environment: fmi3InstanceEnvironment,
-        status: fmi3Status,
-        _category: fmi3String,
-        message: fmi3String,
-    ) {
-        let log = unsafe { &*(environment as *const Log) };
-        let text = unsafe { CStr::from_ptr(message) }
-            .to_string_lossy()
-            .into_owned();
-        log.lock().unwrap().push((status, text));
-    }
-
-    fn environment(log: &Log) -> fmi3InstanceEnvironment {
-        log as *const Log as fmi3InstanceEnvironment
-    }
-
-    unsafe fn instantiate(model_exchange: bool, log: &Log) -> fmi3Instance {
-        let name = c"table".as_ptr();
-        let token = CString::new(GUID).unwrap();
-        unsafe {
-            if model_exchange {
-                fmi3InstantiateModelExchange(
-                    name,
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    environment(log),
-                    Some(record),
-                )
-            } else {
-                fmi3InstantiateCoSimulation(
-                    name,
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    environment(log),
-                    Some(record),
-                    None,
-                )
-            }
-        }
+    unsafe fn instantiate(model_exchange: bool, recorder: &Recorder) -> fmi3Instance {
+        let args = Instantiation {
+            name: c"table",
+            model_exchange,
+            ..Instantiation::default()
+        };
+        fmi_support::fmi3::instantiate(&args, recorder)
     }
 
     /// A column of the table: a state, reached by ordinary calls or (Terminated) by an error.
@@ -559,7 +515,7 @@ mod v3 {
 
     struct Session {
         instance: fmi3Instance,
-        log: Box<Log>,
+        recorder: Box<Recorder>,
         model_exchange: bool,
         state: State,
         time: f64,
@@ -576,18 +532,14 @@ mod v3 {
 
     impl Session {
         fn errors(&self) -> Vec<String> {
-            let log = self.log.lock().unwrap();
-            log.iter()
-                .filter(|(s, _)| *s == fmi3Error)
-                .map(|(_, m)| m.clone())
-                .collect()
+            self.recorder.errors()
         }
     }
 
     fn reach(model_exchange: bool, column: Column) -> Session {
-        let log = Box::<Log>::default();
-        let i = unsafe { instantiate(model_exchange, &log) };
-        assert!(!i.is_null(), "{:?}", log.lock().unwrap());
+        let recorder = Box::<Recorder>::default();
+        let i = unsafe { instantiate(model_exchange, &recorder) };
+        assert!(!i.is_null(), "{:?}", recorder.messages.lock().unwrap());
         let state = column.state;
         let ok =
             |s: fmi3Status, what: &str| assert_eq!(s, fmi3OK, "{what} on the way to {column:?}");
@@ -634,10 +586,10 @@ mod v3 {
                 fmi3Error
             );
         }
-        log.lock().unwrap().clear();
+        recorder.messages.lock().unwrap().clear();
         Session {
             instance: i,
-            log,
+            recorder,
             model_exchange,
             state,
             time: 0.0,
@@ -675,8 +627,8 @@ mod v3 {
                 F::GetVersion => status(is(fmi3GetVersion(), c"3.0")),
                 F::SetDebugLogging => fmi3SetDebugLogging(i, false, 0, std::ptr::null()),
                 F::InstantiateModelExchange | F::InstantiateCoSimulation => {
-                    let log = Log::default();
-                    let other = instantiate(f == F::InstantiateModelExchange, &log);
+                    let recorder = Recorder::default();
+                    let other = instantiate(f == F::InstantiateModelExchange, &recorder);
                     fmi3FreeInstance(other);
                     status(!other.is_null())
                 }
@@ -688,7 +640,7 @@ mod v3 {
                         std::ptr::null(),
                         false,
                         false,
-                        environment(&s.log),
+                        s.recorder.environment(),
                         Some(record),
                         None,
                         None,

@@ -1,7 +1,10 @@
 //! Shared by the tests/fmi_*.rs tests: an FMU instance driven through the raw C ABI (the
-//! functions the rlib exports), with a logger that records every message.
+//! functions the rlib exports), with a logger that records every message; the FMI 2.0 side
+//! here, the FMI 3.0 side in [`fmi3`].
 
 #![allow(dead_code)]
+
+pub mod fmi3;
 
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::process::{Child, Command, Stdio};
