@@ -26,7 +26,7 @@ mod fmi_support;
 mod fmi_tables;
 
 use std::collections::BTreeMap;
-use std::ffi::{CStr, CString};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -185,6 +185,317 @@ impl Gen {
     }
 }
 
+/// Arguments that both versions' functions take alike.
+impl Gen {
+    /// SetDebugLogging's loggingOn, nCategories and categories.
+    fn debug_logging(&mut self) -> (bool, usize, Buf<*const c_char>) {
+        let on = self.rng.chance(0.5);
+        if self.valid {
+            let names: Vec<*const c_char> = LOG_CATEGORIES
+                .iter()
+                .filter(|_| self.rng.chance(0.5))
+                .map(|(n, _)| category(n).as_ptr())
+                .collect();
+            (on, names.len(), Buf::of(names))
+        } else {
+            let shape = self.shape(1, 5);
+            let choices: [Option<&CStr>; 6] = [
+                Some(c"logAll"),
+                Some(c"logStatusError"),
+                Some(c"logNonsense"),
+                Some(c""),
+                Some(c"log\xffAll"),
+                None,
+            ];
+            let names = Buf::new(&shape, 0, || self.rng.pick(&choices));
+            let ptrs: Vec<*const c_char> = names
+                .data
+                .iter()
+                .map(|n| n.map_or(std::ptr::null(), |n| n.as_ptr()))
+                .collect();
+            let ptrs = Buf {
+                data: ptrs,
+                null: names.null,
+            };
+            (on, shape.n, ptrs)
+        }
+    }
+
+    /// The experiment: toleranceDefined, tolerance, startTime, stopTime if defined, and the
+    /// stopTime passed when it is not.
+    fn experiment(&mut self) -> (bool, f64, f64, Option<f64>, f64) {
+        let (start, stop) = if self.valid {
+            let start = self.rng.pick(&[0.0, 0.0, 1.0, 100.0]);
+            (start, self.rng.chance(0.3).then_some(start + 0.5))
+        } else {
+            let start = self.rng.pick(START_TIMES);
+            let stop = self.rng.chance(0.5).then(|| {
+                if self.rng.chance(0.5) {
+                    start + self.rng.pick(STEP_SIZES)
+                } else {
+                    self.real()
+                }
+            });
+            (start, stop)
+        };
+        *ARGUMENTS.lock().unwrap() = format!("startTime {start:e}, stopTime {stop:?}");
+        let tolerance_defined = self.rng.chance(0.5);
+        let tolerance = self.real();
+        let undefined_stop = self.real();
+        (
+            tolerance_defined,
+            tolerance,
+            start,
+            stop,
+            stop.unwrap_or(undefined_stop),
+        )
+    }
+
+    /// The value references of a getter of variables of `kind` (None: a type the FMU has no
+    /// variable of), with the shape of the call.
+    fn get_vrs(&mut self, kind: Option<Kind>) -> (Shape, Buf<u32>) {
+        let shape = if self.valid {
+            Shape {
+                n: if kind.is_some() { 3 } else { 0 },
+                null: vec![false, false],
+            }
+        } else {
+            self.shape(2, 6)
+        };
+        // Enumerations are read with the Integer functions.
+        let integer = |k: Kind| matches!(k, Kind::Integer | Kind::Enumeration);
+        let valid_vrs = kind.map_or(Vec::new(), |k| {
+            vrs_of(|v| v.kind == k || (integer(k) && integer(v.kind)))
+        });
+        let vrs = Buf::new(&shape, 0, || {
+            if self.valid && !valid_vrs.is_empty() {
+                self.rng.pick(&valid_vrs)
+            } else {
+                self.any_vr()
+            }
+        });
+        (shape, vrs)
+    }
+
+    /// SetReal / SetFloat64: value references, values and their count.
+    fn set_reals(&mut self, settable: bool) -> (Buf<u32>, Buf<f64>, usize) {
+        if self.valid {
+            let mut vrs = vec![vr("seat_acceleration")];
+            let mut values = vec![self.rng.uniform(-100.0, 100.0)];
+            if settable && self.rng.chance(0.5) {
+                let (p, start) = self.rng.pick(&parameters_real());
+                vrs.push(p);
+                values.push(clamp_to_range(p, start * self.rng.uniform(0.95, 1.05)));
+            }
+            let n = vrs.len();
+            (Buf::of(vrs), Buf::of(values), n)
+        } else {
+            let shape = self.shape(2, 4);
+            let vrs = Buf::new(&shape, 0, || self.any_vr());
+            // Hostile values, or the edges of the variable's declared range: the bounds
+            // (legal) and the next values outside them.
+            let mut k = 0;
+            let values = Buf::new(&shape, 1, || {
+                let vr = vrs.data.get(k).copied();
+                k += 1;
+                match vr.and_then(range_of) {
+                    Some((lo, hi)) if self.rng.chance(0.4) => self.rng.pick(&[
+                        lo,
+                        hi,
+                        lo - lo.abs() * 1e-12 - f64::MIN_POSITIVE,
+                        hi + hi.abs() * 1e-12,
+                    ]),
+                    _ => self.real(),
+                }
+            });
+            (vrs, values, shape.n)
+        }
+    }
+
+    /// SetInteger / SetInt64 on the solver (settable only before initialization).
+    fn set_integers(&mut self, settable: bool) -> (Buf<u32>, Buf<i32>, usize) {
+        if self.valid {
+            let n = settable as usize;
+            (
+                Buf::of(vec![vr("solver")]),
+                Buf::of(vec![self.rng.pick(&[1, 2])]),
+                n,
+            )
+        } else {
+            let shape = self.shape(2, 3);
+            let vrs = Buf::new(&shape, 0, || self.any_vr());
+            let values = Buf::new(&shape, 1, || {
+                self.rng.pick(&[0, 1, 2, 3, -1, i32::MAX, i32::MIN])
+            });
+            (vrs, values, shape.n)
+        }
+    }
+
+    /// SetBoolean on the cushion (settable only before initialization); `hostile` are the
+    /// values the version's Boolean type can hold.
+    fn set_booleans<T: Copy>(
+        &mut self,
+        settable: bool,
+        valid: [T; 2],
+        hostile: &[T],
+    ) -> (Buf<u32>, Buf<T>, usize) {
+        if self.valid {
+            let n = settable as usize;
+            (
+                Buf::of(vec![vr("cushion")]),
+                Buf::of(vec![valid[self.rng.below(2)]]),
+                n,
+            )
+        } else {
+            let shape = self.shape(2, 3);
+            let vrs = Buf::new(&shape, 0, || self.any_vr());
+            let values = Buf::new(&shape, 1, || self.rng.pick(hostile));
+            (vrs, values, shape.n)
+        }
+    }
+
+    /// GetDirectionalDerivative: the shapes of the unknowns and the knowns, and the unknowns,
+    /// knowns, seeds and results.
+    #[allow(clippy::type_complexity)]
+    fn directional(&mut self) -> (Shape, Shape, Buf<u32>, Buf<u32>, Buf<f64>, Buf<f64>) {
+        let (su, sk) = if self.valid {
+            let shape = |n| Shape {
+                n,
+                null: vec![false, false],
+            };
+            (shape(2), shape(1))
+        } else {
+            (self.shape(2, 4), self.shape(2, 4))
+        };
+        let valid_unknowns = [vr("Head_C1.compression"), vr("head_acceleration")];
+        let mut k = 0;
+        let unknowns = Buf::new(&su, 0, || {
+            k += 1;
+            if self.valid {
+                valid_unknowns[k - 1]
+            } else {
+                self.any_vr()
+            }
+        });
+        let knowns = Buf::new(&sk, 0, || {
+            if self.valid {
+                vr("seat_acceleration")
+            } else {
+                self.any_vr()
+            }
+        });
+        // The seeds and the results share the shapes of their references.
+        let seeds = Buf::new(&sk, 1, || if self.valid { 1.0 } else { self.real() });
+        let results = Buf::new(&su, 1, || f64::NAN);
+        (su, sk, unknowns, knowns, seeds, results)
+    }
+
+    /// SetTime: the FMU's time, a little ahead in Continuous-Time Mode, or a hostile time.
+    fn time(&mut self, now: f64, continuous_time_mode: bool) -> f64 {
+        if self.valid {
+            let ahead = if continuous_time_mode {
+                self.rng.pick(&[0.0, 1e-4, 1e-3])
+            } else {
+                0.0
+            };
+            now + ahead
+        } else if self.rng.chance(0.5) {
+            now + self.rng.pick(STEP_SIZES)
+        } else {
+            self.rng.pick(START_TIMES)
+        }
+    }
+
+    /// SetContinuousStates: the shape and the states.
+    fn continuous_states(&mut self) -> (Shape, Buf<f64>) {
+        let shape = if self.valid {
+            Shape {
+                n: STATE_COUNT,
+                null: vec![false],
+            }
+        } else {
+            self.shape(1, STATE_COUNT + 2)
+        };
+        let x = Buf::new(&shape, 0, || {
+            if self.valid {
+                self.rng.uniform(-1e-3, 1e-3)
+            } else if self.rng.chance(0.9) {
+                self.rng.uniform(-1e-2, 1e-2)
+            } else {
+                self.real()
+            }
+        });
+        (shape, x)
+    }
+
+    /// A getter of a vector of `natural` elements (states, derivatives, nominals, event
+    /// indicators): the shape and the buffer.
+    fn vector(&mut self, natural: usize) -> (Shape, Buf<f64>) {
+        let shape = if self.valid || self.rng.chance(0.5) {
+            Shape {
+                n: natural,
+                null: vec![false],
+            }
+        } else {
+            self.shape(1, STATE_COUNT + 2)
+        };
+        let values = Buf::new(&shape, 0, || f64::NAN);
+        (shape, values)
+    }
+
+    /// GetRealOutputDerivatives / GetOutputDerivatives: the shape, the value references, the
+    /// orders and the results.
+    fn output_derivatives(&mut self) -> (Shape, Buf<u32>, Buf<i32>, Buf<f64>) {
+        let shape = if self.valid {
+            Shape {
+                n: 2,
+                null: vec![false; 3],
+            }
+        } else {
+            self.shape(3, 4)
+        };
+        let outputs = output_vrs();
+        let vrs = Buf::new(&shape, 0, || {
+            if self.valid || self.rng.chance(0.5) {
+                self.rng.pick(&outputs)
+            } else {
+                self.any_vr()
+            }
+        });
+        let orders = Buf::new(&shape, 1, || {
+            if self.valid {
+                1
+            } else {
+                self.rng.pick(&[1, 1, 2, 0, -1])
+            }
+        });
+        let values = Buf::new(&shape, 2, || f64::NAN);
+        (shape, vrs, orders, values)
+    }
+
+    /// DoStep: the communication point and the step size.
+    fn step(&mut self, now: f64) -> (f64, f64) {
+        let (t, h) = if self.valid {
+            (now, self.rng.pick(&[1e-3, 1e-3, 5e-4, 2.5e-3, 0.01]))
+        } else {
+            let t = match self.rng.below(4) {
+                0 => self.rng.pick(START_TIMES),
+                1 => now + self.rng.pick(&[1e-9, -1e-9, 0.5, 1e-3]),
+                _ => now,
+            };
+            let largest = env_number("SPINE_FUZZ_MAX_STEP", f64::INFINITY);
+            let sizes: Vec<f64> = STEP_SIZES
+                .iter()
+                .copied()
+                .filter(|h| h.is_nan() || *h <= largest)
+                .collect();
+            (t, self.rng.pick(&sizes))
+        };
+        *ARGUMENTS.lock().unwrap() = format!("t = {t:e}, h = {h:e}");
+        (t, h)
+    }
+}
+
 /// A buffer for a C array argument: NULL or `n` (at least 1) elements.
 struct Buf<T> {
     data: Vec<T>,
@@ -237,15 +548,315 @@ fn vrs_of(pred: impl Fn(&spine_ejection::fmi2::interface::Variable) -> bool) -> 
 }
 
 // ------------------------------------------------------------------------------------------
-// A session: one instance, the state the standard says it is in, and what the test tracks
+// FMU states: the same six functions in both versions
 
-/// A saved FMU state and what it was saved from.
+/// A saved FMU state and what it was saved from (`S`: the version's state of the table).
 #[derive(Clone, Copy)]
-struct Saved {
-    state: State,
+struct Saved<S> {
+    state: S,
     time: f64,
     tainted: bool,
+    /// Restoring it may be refused (FMI 2.0: a state saved in the Error state, where what is
+    /// read is "for debugging only").
+    refusable: bool,
 }
+
+/// One version's FMU-state functions (`B`: its byte type).
+struct StateAbi<B> {
+    get: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> u32,
+    set: unsafe extern "C" fn(*mut c_void, *mut c_void) -> u32,
+    free: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> u32,
+    size: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut usize) -> u32,
+    serialize: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut B, usize) -> u32,
+    deserialize: unsafe extern "C" fn(*mut c_void, *const B, usize, *mut *mut c_void) -> u32,
+}
+
+/// The FMU states of a session: the live ones and the serialised ones, each with what it was
+/// saved from.
+struct States<S> {
+    live: Vec<(*mut c_void, Saved<S>)>,
+    blobs: Vec<(Vec<u8>, Saved<S>)>,
+}
+
+/// The result of one FMU-state call.
+struct StateOutcome<S> {
+    status: u32,
+    /// What fmi*SetFMUState restored.
+    restored: Option<Saved<S>>,
+    /// A corrupted or foreign state blob that was accepted.
+    accepted_bad_blob: bool,
+    /// Valid arguments were asked for but could not be made (no live state, no blob), or the
+    /// state used may be refused.
+    no_valid_arguments: bool,
+}
+
+/// The FMU-state functions, in the order of [`StateAbi`]'s fields.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum StateCall {
+    Get,
+    Set,
+    Free,
+    Size,
+    Serialize,
+    Deserialize,
+}
+
+impl<S: Copy> States<S> {
+    fn new() -> States<S> {
+        States {
+            live: Vec::new(),
+            blobs: Vec::new(),
+        }
+    }
+
+    /// `call` on instance `c`, which is now as `now` says.
+    unsafe fn call<B>(
+        &mut self,
+        call: StateCall,
+        c: *mut c_void,
+        abi: &StateAbi<B>,
+        g: &mut Gen,
+        now: Saved<S>,
+    ) -> StateOutcome<S> {
+        let mut out = StateOutcome {
+            status: 0,
+            restored: None,
+            accepted_bad_blob: false,
+            no_valid_arguments: false,
+        };
+        out.status = unsafe {
+            match call {
+                StateCall::Get => self.get(c, abi, g, now),
+                StateCall::Set => {
+                    out.no_valid_arguments = self.live.is_empty();
+                    if self.live.is_empty() || (!g.valid && g.rng.chance(0.3)) {
+                        (abi.set)(c, std::ptr::null_mut())
+                    } else {
+                        let (state, saved) = self.live[g.rng.below(self.live.len())];
+                        // A state saved after a hostile value was accepted may be refused.
+                        out.no_valid_arguments |= saved.tainted || saved.refusable;
+                        out.restored = Some(saved);
+                        (abi.set)(c, state)
+                    }
+                }
+                StateCall::Free => self.free(c, abi, g),
+                StateCall::Size => {
+                    out.no_valid_arguments = self.live.is_empty();
+                    let state = self.some_live(g);
+                    let mut size = 0usize;
+                    let p = if !g.valid && g.rng.chance(0.3) {
+                        std::ptr::null_mut()
+                    } else {
+                        &mut size as *mut usize
+                    };
+                    (abi.size)(c, state, p)
+                }
+                StateCall::Serialize => {
+                    out.no_valid_arguments = self.live.is_empty();
+                    self.serialize(c, abi, g)
+                }
+                StateCall::Deserialize => {
+                    out.no_valid_arguments = self.blobs.is_empty();
+                    let (s, bad, refusable) = self.deserialize(c, abi, g, now);
+                    out.accepted_bad_blob = bad;
+                    out.no_valid_arguments |= refusable;
+                    s
+                }
+            }
+        };
+        out
+    }
+
+    /// Into a new slot, over a live state, or (hostile) through NULL.
+    unsafe fn get<B>(
+        &mut self,
+        c: *mut c_void,
+        abi: &StateAbi<B>,
+        g: &mut Gen,
+        now: Saved<S>,
+    ) -> u32 {
+        let over = !self.live.is_empty() && g.rng.chance(0.3);
+        let k = if over {
+            g.rng.below(self.live.len())
+        } else {
+            0
+        };
+        let mut slot = if over {
+            self.live[k].0
+        } else {
+            std::ptr::null_mut()
+        };
+        let through_null = !g.valid && g.rng.chance(0.3);
+        let p = if through_null {
+            std::ptr::null_mut()
+        } else {
+            &mut slot as *mut *mut c_void
+        };
+        let s = unsafe { (abi.get)(c, p) };
+        if s <= WARNING && !through_null {
+            if over {
+                self.live[k].1 = now;
+            } else {
+                self.live.push((slot, now));
+            }
+        }
+        s
+    }
+
+    unsafe fn free<B>(&mut self, c: *mut c_void, abi: &StateAbi<B>, g: &mut Gen) -> u32 {
+        if !g.valid && g.rng.chance(0.3) {
+            unsafe { (abi.free)(c, std::ptr::null_mut()) }
+        } else if self.live.is_empty() || g.rng.chance(0.2) {
+            let mut none = std::ptr::null_mut();
+            unsafe { (abi.free)(c, &mut none) }
+        } else {
+            let k = g.rng.below(self.live.len());
+            let mut slot = self.live[k].0;
+            let s = unsafe { (abi.free)(c, &mut slot) };
+            if s <= WARNING {
+                self.live.swap_remove(k);
+            }
+            s
+        }
+    }
+
+    /// Frees every live state (at the end of a sequence).
+    unsafe fn free_all<B>(&mut self, c: *mut c_void, abi: &StateAbi<B>) {
+        for (state, _) in std::mem::take(&mut self.live) {
+            let mut slot = state;
+            unsafe { (abi.free)(c, &mut slot) };
+        }
+    }
+
+    fn some_live(&self, g: &mut Gen) -> *mut c_void {
+        if self.live.is_empty() || (!g.valid && g.rng.chance(0.2)) {
+            std::ptr::null_mut()
+        } else {
+            self.live[g.rng.below(self.live.len())].0
+        }
+    }
+
+    unsafe fn serialize<B>(&mut self, c: *mut c_void, abi: &StateAbi<B>, g: &mut Gen) -> u32 {
+        let state = self.some_live(g);
+        let mut size = 0usize;
+        let s = unsafe { (abi.size)(c, state, &mut size) };
+        if s > WARNING {
+            // Refused (no live state): still ask with a buffer, which must be refused too.
+            let mut buffer = [0u8; 16];
+            return unsafe { (abi.serialize)(c, state, buffer.as_mut_ptr().cast(), buffer.len()) };
+        }
+        if size > 1 << 20 {
+            return s;
+        }
+        // The right size, a smaller buffer passed with its own (smaller) size, or NULL.
+        let (len, pass_null) = if g.valid {
+            (size, false)
+        } else {
+            match g.rng.below(4) {
+                0 => (size.saturating_sub(1 + g.rng.below(size.max(1))), false),
+                1 => (size, true),
+                _ => (size, false),
+            }
+        };
+        let mut buffer = vec![0u8; len.max(1)];
+        let p = if pass_null {
+            std::ptr::null_mut()
+        } else {
+            buffer.as_mut_ptr()
+        };
+        let status = unsafe { (abi.serialize)(c, state, p.cast(), len) };
+        if status == OK && !pass_null && len == size {
+            let saved = self
+                .live
+                .iter()
+                .find(|(p, _)| *p == state)
+                .map(|(_, saved)| *saved);
+            if let Some(saved) = saved {
+                self.blobs.push((buffer, saved));
+                if self.blobs.len() > 8 {
+                    self.blobs.remove(0);
+                }
+            }
+        }
+        status
+    }
+
+    /// Returns the status, whether a blob that must be refused was accepted, and whether the
+    /// blob may be refused (saved after a hostile value was accepted, or refusable).
+    unsafe fn deserialize<B>(
+        &mut self,
+        c: *mut c_void,
+        abi: &StateAbi<B>,
+        g: &mut Gen,
+        now: Saved<S>,
+    ) -> (u32, bool, bool) {
+        let mut slot = std::ptr::null_mut();
+        let valid_blob = !self.blobs.is_empty() && (g.valid || g.rng.chance(0.5));
+        if valid_blob {
+            let (bytes, saved) = self.blobs[g.rng.below(self.blobs.len())].clone();
+            let refusable = saved.tainted || saved.refusable;
+            let s = unsafe { (abi.deserialize)(c, bytes.as_ptr().cast(), bytes.len(), &mut slot) };
+            if s <= WARNING {
+                self.live.push((slot, saved));
+            }
+            return (s, false, refusable);
+        }
+        // Bytes that are no state: random, a truncated or bit-flipped real one, or NULL.
+        let mut bytes: Vec<u8> = match self.blobs.first() {
+            Some((b, _)) if g.rng.chance(0.6) => {
+                let mut b = b.clone();
+                if g.rng.chance(0.5) {
+                    b.truncate(g.rng.below(b.len()));
+                } else {
+                    let k = g.rng.below(b.len());
+                    b[k] ^= 1 << g.rng.below(8);
+                }
+                b
+            }
+            _ => (0..g.rng.below(64)).map(|_| g.rng.next() as u8).collect(),
+        };
+        let null = g.rng.chance(0.2);
+        let size = if null {
+            g.rng.pick(&[0, 16, 1 << 34])
+        } else {
+            bytes.len()
+        };
+        bytes.push(0);
+        let p = if null {
+            std::ptr::null()
+        } else {
+            bytes.as_ptr()
+        };
+        let s = unsafe { (abi.deserialize)(c, p.cast(), size, &mut slot) };
+        if s <= WARNING {
+            // Track it so it is freed; it was accepted, which is the failure reported.
+            self.live.push((
+                slot,
+                Saved {
+                    tainted: true,
+                    ..now
+                },
+            ));
+        }
+        (s, s <= WARNING && !(null && size == 0), false)
+    }
+}
+
+/// The status codes both versions share (fmi2Status and fmi3Status).
+const OK: u32 = fmi2OK;
+const WARNING: u32 = fmi2Warning;
+
+const FMI2_STATES: StateAbi<fmi2Byte> = StateAbi {
+    get: fmi2GetFMUstate,
+    set: fmi2SetFMUstate,
+    free: fmi2FreeFMUstate,
+    size: fmi2SerializedFMUstateSize,
+    serialize: fmi2SerializeFMUstate,
+    deserialize: fmi2DeSerializeFMUstate,
+};
+
+// ------------------------------------------------------------------------------------------
+// A session: one instance, the state the standard says it is in, and what the test tracks
 
 struct Session {
     fmu: Fmu,
@@ -253,8 +864,7 @@ struct Session {
     state: State,
     /// The FMU's time as the test knows it (start time, then each accepted step).
     time: f64,
-    live: Vec<(fmi2FMUstate, Saved)>,
-    blobs: Vec<(Vec<u8>, Saved)>,
+    states: States<State>,
     /// A hostile value was accepted since instantiation or reset (say a parameter of -0 that
     /// only fmi2ExitInitializationMode checks): later valid calls may then be refused.
     tainted: bool,
@@ -265,7 +875,7 @@ struct Outcome {
     status: fmi2Status,
     /// Non-finite reals written under fmi2OK, with the name of what they were.
     non_finite: Option<String>,
-    restored: Option<Saved>,
+    restored: Option<Saved<State>>,
     /// A corrupted or foreign state blob that was accepted.
     accepted_bad_blob: bool,
     /// Valid arguments were asked for but could not be made (no live state, no blob).
@@ -286,8 +896,7 @@ impl Session {
             interface,
             state: Instantiated,
             time: 0.0,
-            live: Vec::new(),
-            blobs: Vec::new(),
+            states: States::new(),
             tainted: false,
         }
     }
@@ -315,61 +924,18 @@ impl Session {
                     unreachable!("the start and the end of every sequence")
                 }
                 F::SetDebugLogging => {
-                    let on = g.rng.chance(0.5) as fmi2Boolean;
-                    if g.valid {
-                        let names: Vec<&CStr> = LOG_CATEGORIES
-                            .iter()
-                            .filter(|_| g.rng.chance(0.5))
-                            .map(|(n, _)| category(n))
-                            .collect();
-                        let ptrs: Vec<fmi2String> = names.iter().map(|n| n.as_ptr()).collect();
-                        fmi2SetDebugLogging(c, on, ptrs.len(), Buf::of(ptrs).ptr())
-                    } else {
-                        let shape = g.shape(1, 5);
-                        let choices: [Option<&CStr>; 6] = [
-                            Some(c"logAll"),
-                            Some(c"logStatusError"),
-                            Some(c"logNonsense"),
-                            Some(c""),
-                            Some(c"log\xffAll"),
-                            None,
-                        ];
-                        let names = Buf::new(&shape, 0, || g.rng.pick(&choices));
-                        let ptrs: Vec<fmi2String> = names
-                            .data
-                            .iter()
-                            .map(|n| n.map_or(std::ptr::null(), |n| n.as_ptr()))
-                            .collect();
-                        let ptrs = Buf {
-                            data: ptrs,
-                            null: names.null,
-                        };
-                        fmi2SetDebugLogging(c, on, shape.n, ptrs.ptr())
-                    }
+                    let (on, n, categories) = g.debug_logging();
+                    fmi2SetDebugLogging(c, on as fmi2Boolean, n, categories.ptr())
                 }
                 F::SetupExperiment => {
-                    let (start, stop) = if g.valid {
-                        let start = g.rng.pick(&[0.0, 0.0, 1.0, 100.0]);
-                        (start, g.rng.chance(0.3).then_some(start + 0.5))
-                    } else {
-                        let start = g.rng.pick(START_TIMES);
-                        let stop = g.rng.chance(0.5).then(|| {
-                            if g.rng.chance(0.5) {
-                                start + g.rng.pick(STEP_SIZES)
-                            } else {
-                                g.real()
-                            }
-                        });
-                        (start, stop)
-                    };
-                    *ARGUMENTS.lock().unwrap() = format!("startTime {start:e}, stopTime {stop:?}");
+                    let (tolerance_defined, tolerance, start, stop, stop_value) = g.experiment();
                     let s = fmi2SetupExperiment(
                         c,
-                        g.rng.chance(0.5) as fmi2Boolean,
-                        g.real(),
+                        tolerance_defined as fmi2Boolean,
+                        tolerance,
                         start,
                         stop.is_some() as fmi2Boolean,
-                        stop.unwrap_or(g.real()),
+                        stop_value,
                     );
                     if s <= fmi2Warning {
                         self.time = start;
@@ -393,26 +959,7 @@ impl Session {
                         F::GetBoolean => Some(Kind::Boolean),
                         _ => None,
                     };
-                    let shape = if g.valid {
-                        Shape {
-                            n: if kind.is_some() { 3 } else { 0 },
-                            null: vec![false, false],
-                        }
-                    } else {
-                        g.shape(2, 6)
-                    };
-                    // Enumerations are read with the Integer functions.
-                    let integer = |k: Kind| matches!(k, Kind::Integer | Kind::Enumeration);
-                    let valid_vrs = kind.map_or(Vec::new(), |k| {
-                        vrs_of(|v| v.kind == k || (integer(k) && integer(v.kind)))
-                    });
-                    let vrs = Buf::new(&shape, 0, || {
-                        if g.valid && !valid_vrs.is_empty() {
-                            g.rng.pick(&valid_vrs)
-                        } else {
-                            g.any_vr()
-                        }
-                    });
+                    let (shape, vrs) = g.get_vrs(kind);
                     let n = shape.n;
                     match f {
                         F::GetReal => {
@@ -438,71 +985,16 @@ impl Session {
                     }
                 }
                 F::SetReal => {
-                    let (vrs, values, n) = if g.valid {
-                        let mut vrs = vec![vr("seat_acceleration")];
-                        let mut values = vec![g.rng.uniform(-100.0, 100.0)];
-                        if settable(self.state) && g.rng.chance(0.5) {
-                            let (p, start) = g.rng.pick(&parameters_real());
-                            vrs.push(p);
-                            values.push(clamp_to_range(p, start * g.rng.uniform(0.95, 1.05)));
-                        }
-                        let n = vrs.len();
-                        (Buf::of(vrs), Buf::of(values), n)
-                    } else {
-                        let shape = g.shape(2, 4);
-                        let vrs = Buf::new(&shape, 0, || g.any_vr());
-                        // Hostile values, or the edges of the variable's declared range: the
-                        // bounds (legal) and the next values outside them.
-                        let mut k = 0;
-                        let values = Buf::new(&shape, 1, || {
-                            let vr = vrs.data.get(k).copied();
-                            k += 1;
-                            match vr.and_then(range_of) {
-                                Some((lo, hi)) if g.rng.chance(0.4) => g.rng.pick(&[
-                                    lo,
-                                    hi,
-                                    lo - lo.abs() * 1e-12 - f64::MIN_POSITIVE,
-                                    hi + hi.abs() * 1e-12,
-                                ]),
-                                _ => g.real(),
-                            }
-                        });
-                        (vrs, values, shape.n)
-                    };
+                    let (vrs, values, n) = g.set_reals(settable(self.state));
                     fmi2SetReal(c, vrs.ptr(), n, values.ptr())
                 }
                 F::SetInteger => {
-                    let (vrs, values, n) = if g.valid {
-                        let n = settable(self.state) as usize;
-                        (
-                            Buf::of(vec![vr("solver")]),
-                            Buf::of(vec![g.rng.pick(&[1, 2])]),
-                            n,
-                        )
-                    } else {
-                        let shape = g.shape(2, 3);
-                        let vrs = Buf::new(&shape, 0, || g.any_vr());
-                        let values = Buf::new(&shape, 1, || {
-                            g.rng.pick(&[0, 1, 2, 3, -1, i32::MAX, i32::MIN])
-                        });
-                        (vrs, values, shape.n)
-                    };
+                    let (vrs, values, n) = g.set_integers(settable(self.state));
                     fmi2SetInteger(c, vrs.ptr(), n, values.ptr())
                 }
                 F::SetBoolean => {
-                    let (vrs, values, n) = if g.valid {
-                        let n = settable(self.state) as usize;
-                        (
-                            Buf::of(vec![vr("cushion")]),
-                            Buf::of(vec![g.rng.below(2) as fmi2Boolean]),
-                            n,
-                        )
-                    } else {
-                        let shape = g.shape(2, 3);
-                        let vrs = Buf::new(&shape, 0, || g.any_vr());
-                        let values = Buf::new(&shape, 1, || g.rng.pick(&[0, 1, 2, -1]));
-                        (vrs, values, shape.n)
-                    };
+                    let (vrs, values, n) =
+                        g.set_booleans(settable(self.state), [0, 1], &[0, 1, 2, -1]);
                     fmi2SetBoolean(c, vrs.ptr(), n, values.ptr())
                 }
                 F::SetString => {
@@ -518,122 +1010,34 @@ impl Session {
                     let values = Buf::new(&shape, 1, || c"text".as_ptr());
                     fmi2SetString(c, vrs.ptr(), shape.n, values.ptr())
                 }
-                F::GetFMUstate => {
-                    // Into a new slot, over a live state, or (hostile) through NULL.
-                    let over = !self.live.is_empty() && g.rng.chance(0.3);
-                    let k = if over {
-                        g.rng.below(self.live.len())
-                    } else {
-                        0
+                F::GetFMUstate
+                | F::SetFMUstate
+                | F::FreeFMUstate
+                | F::SerializedFMUstateSize
+                | F::SerializeFMUstate
+                | F::DeSerializeFMUstate => {
+                    let call = match f {
+                        F::GetFMUstate => StateCall::Get,
+                        F::SetFMUstate => StateCall::Set,
+                        F::FreeFMUstate => StateCall::Free,
+                        F::SerializedFMUstateSize => StateCall::Size,
+                        F::SerializeFMUstate => StateCall::Serialize,
+                        _ => StateCall::Deserialize,
                     };
-                    let mut slot: fmi2FMUstate = if over {
-                        self.live[k].0
-                    } else {
-                        std::ptr::null_mut()
-                    };
-                    let through_null = !g.valid && g.rng.chance(0.3);
-                    let p = if through_null {
-                        std::ptr::null_mut()
-                    } else {
-                        &mut slot as *mut fmi2FMUstate
-                    };
-                    let s = fmi2GetFMUstate(c, p);
-                    let saved = Saved {
+                    let now = Saved {
                         state: self.state,
                         time: self.time,
                         tainted: self.tainted,
+                        refusable: self.state == Error,
                     };
-                    if s <= fmi2Warning && !through_null {
-                        if over {
-                            self.live[k].1 = saved;
-                        } else {
-                            self.live.push((slot, saved));
-                        }
-                    }
-                    s
-                }
-                F::SetFMUstate => {
-                    out.no_valid_arguments = self.live.is_empty();
-                    if self.live.is_empty() || (!g.valid && g.rng.chance(0.3)) {
-                        fmi2SetFMUstate(c, std::ptr::null_mut())
-                    } else {
-                        let (state, saved) = self.live[g.rng.below(self.live.len())];
-                        // A state saved after a hostile value was accepted may be refused, and so
-                        // may one saved in the Error state (FMI 2.0: what is read there is
-                        // "for debugging only").
-                        out.no_valid_arguments |= saved.tainted || saved.state == Error;
-                        out.restored = Some(saved);
-                        fmi2SetFMUstate(c, state)
-                    }
-                }
-                F::FreeFMUstate => {
-                    if !g.valid && g.rng.chance(0.3) {
-                        fmi2FreeFMUstate(c, std::ptr::null_mut())
-                    } else if self.live.is_empty() || g.rng.chance(0.2) {
-                        let mut none: fmi2FMUstate = std::ptr::null_mut();
-                        fmi2FreeFMUstate(c, &mut none)
-                    } else {
-                        let k = g.rng.below(self.live.len());
-                        let mut slot = self.live[k].0;
-                        let s = fmi2FreeFMUstate(c, &mut slot);
-                        if s <= fmi2Warning {
-                            self.live.swap_remove(k);
-                        }
-                        s
-                    }
-                }
-                F::SerializedFMUstateSize => {
-                    out.no_valid_arguments = self.live.is_empty();
-                    let state = self.some_live(g);
-                    let mut size = 0usize;
-                    let p = if !g.valid && g.rng.chance(0.3) {
-                        std::ptr::null_mut()
-                    } else {
-                        &mut size as *mut usize
-                    };
-                    fmi2SerializedFMUstateSize(c, state, p)
-                }
-                F::SerializeFMUstate => {
-                    out.no_valid_arguments = self.live.is_empty();
-                    self.serialize(g)
-                }
-                F::DeSerializeFMUstate => {
-                    out.no_valid_arguments = self.blobs.is_empty();
-                    let (s, bad, tainted) = self.deserialize(g);
-                    out.accepted_bad_blob = bad;
-                    out.no_valid_arguments |= tainted;
-                    s
+                    let done = self.states.call(call, c, &FMI2_STATES, g, now);
+                    out.restored = done.restored;
+                    out.accepted_bad_blob = done.accepted_bad_blob;
+                    out.no_valid_arguments = done.no_valid_arguments;
+                    done.status
                 }
                 F::GetDirectionalDerivative => {
-                    let (su, sk) = if g.valid {
-                        let shape = |n| Shape {
-                            n,
-                            null: vec![false, false],
-                        };
-                        (shape(2), shape(1))
-                    } else {
-                        (g.shape(2, 4), g.shape(2, 4))
-                    };
-                    let valid_unknowns = [vr("Head_C1.compression"), vr("head_acceleration")];
-                    let mut k = 0;
-                    let unknowns = Buf::new(&su, 0, || {
-                        k += 1;
-                        if g.valid {
-                            valid_unknowns[k - 1]
-                        } else {
-                            g.any_vr()
-                        }
-                    });
-                    let knowns = Buf::new(&sk, 0, || {
-                        if g.valid {
-                            vr("seat_acceleration")
-                        } else {
-                            g.any_vr()
-                        }
-                    });
-                    // The seeds and the results share the shapes of their references.
-                    let seeds = Buf::new(&sk, 1, || if g.valid { 1.0 } else { g.real() });
-                    let mut results = Buf::new(&su, 1, || f64::NAN);
+                    let (su, sk, unknowns, knowns, seeds, mut results) = g.directional();
                     let s = fmi2GetDirectionalDerivative(
                         c,
                         unknowns.ptr(),
@@ -676,18 +1080,7 @@ impl Session {
                     fmi2CompletedIntegratorStep(c, fmi2True, p(&mut event), p(&mut terminate))
                 }
                 F::SetTime => {
-                    let t = if g.valid {
-                        let ahead = if self.state == ContinuousTimeMode {
-                            g.rng.pick(&[0.0, 1e-4, 1e-3])
-                        } else {
-                            0.0
-                        };
-                        self.time + ahead
-                    } else if g.rng.chance(0.5) {
-                        self.time + g.rng.pick(STEP_SIZES)
-                    } else {
-                        g.rng.pick(START_TIMES)
-                    };
+                    let t = g.time(self.time, self.state == ContinuousTimeMode);
                     let s = fmi2SetTime(c, t);
                     if s <= fmi2Warning {
                         self.time = t;
@@ -698,23 +1091,7 @@ impl Session {
                     s
                 }
                 F::SetContinuousStates => {
-                    let shape = if g.valid {
-                        Shape {
-                            n: STATE_COUNT,
-                            null: vec![false],
-                        }
-                    } else {
-                        g.shape(1, STATE_COUNT + 2)
-                    };
-                    let x = Buf::new(&shape, 0, || {
-                        if g.valid {
-                            g.rng.uniform(-1e-3, 1e-3)
-                        } else if g.rng.chance(0.9) {
-                            g.rng.uniform(-1e-2, 1e-2)
-                        } else {
-                            g.real()
-                        }
-                    });
+                    let (shape, x) = g.continuous_states();
                     let s = fmi2SetContinuousStates(c, x.ptr(), shape.n);
                     if s == fmi2OK {
                         out.non_finite =
@@ -731,15 +1108,7 @@ impl Session {
                     } else {
                         STATE_COUNT
                     };
-                    let shape = if g.valid || g.rng.chance(0.5) {
-                        Shape {
-                            n: natural,
-                            null: vec![false],
-                        }
-                    } else {
-                        g.shape(1, STATE_COUNT + 2)
-                    };
-                    let mut values = Buf::new(&shape, 0, || f64::NAN);
+                    let (shape, mut values) = g.vector(natural);
                     let (p, n) = (values.mut_ptr(), shape.n);
                     let s = match f {
                         F::GetDerivatives => fmi2GetDerivatives(c, p, n),
@@ -770,30 +1139,7 @@ impl Session {
                     fmi2SetRealInputDerivatives(c, vrs.ptr(), n, orders.ptr(), values.ptr())
                 }
                 F::GetRealOutputDerivatives => {
-                    let shape = if g.valid {
-                        Shape {
-                            n: 2,
-                            null: vec![false; 3],
-                        }
-                    } else {
-                        g.shape(3, 4)
-                    };
-                    let outputs = output_vrs();
-                    let vrs = Buf::new(&shape, 0, || {
-                        if g.valid || g.rng.chance(0.5) {
-                            g.rng.pick(&outputs)
-                        } else {
-                            g.any_vr()
-                        }
-                    });
-                    let orders = Buf::new(&shape, 1, || {
-                        if g.valid {
-                            1
-                        } else {
-                            g.rng.pick(&[1, 1, 2, 0, -1])
-                        }
-                    });
-                    let mut values = Buf::new(&shape, 2, || f64::NAN);
+                    let (shape, vrs, orders, mut values) = g.output_derivatives();
                     let s = fmi2GetRealOutputDerivatives(
                         c,
                         vrs.ptr(),
@@ -810,23 +1156,7 @@ impl Session {
                     s
                 }
                 F::DoStep => {
-                    let (t, h) = if g.valid {
-                        (self.time, g.rng.pick(&[1e-3, 1e-3, 5e-4, 2.5e-3, 0.01]))
-                    } else {
-                        let t = match g.rng.below(4) {
-                            0 => g.rng.pick(START_TIMES),
-                            1 => self.time + g.rng.pick(&[1e-9, -1e-9, 0.5, 1e-3]),
-                            _ => self.time,
-                        };
-                        let largest = env_number("SPINE_FUZZ_MAX_STEP", f64::INFINITY);
-                        let sizes: Vec<f64> = STEP_SIZES
-                            .iter()
-                            .copied()
-                            .filter(|h| h.is_nan() || *h <= largest)
-                            .collect();
-                        (t, g.rng.pick(&sizes))
-                    };
-                    *ARGUMENTS.lock().unwrap() = format!("t = {t:e}, h = {h:e}");
+                    let (t, h) = g.step(self.time);
                     let s = fmi2DoStep(c, t, h, fmi2True);
                     if s <= fmi2Warning {
                         self.time = t + h;
@@ -904,124 +1234,6 @@ impl Session {
         let status = unsafe { fmi2GetDerivatives(self.c(), dx.as_mut_ptr(), dx.len()) };
         let k = dx.iter().position(|v| !v.is_finite())?;
         (status == fmi2OK).then(|| format!("{when}: derivative {k} = {}", dx[k]))
-    }
-
-    fn some_live(&self, g: &mut Gen) -> fmi2FMUstate {
-        if self.live.is_empty() || (!g.valid && g.rng.chance(0.2)) {
-            std::ptr::null_mut()
-        } else {
-            self.live[g.rng.below(self.live.len())].0
-        }
-    }
-
-    unsafe fn serialize(&mut self, g: &mut Gen) -> fmi2Status {
-        let c = self.c();
-        let state = self.some_live(g);
-        let mut size = 0usize;
-        let s = unsafe { fmi2SerializedFMUstateSize(c, state, &mut size) };
-        if s > fmi2Warning {
-            // Refused (no live state): still ask with a buffer, which must be refused too.
-            let mut buffer = [0 as fmi2Byte; 16];
-            return unsafe { fmi2SerializeFMUstate(c, state, buffer.as_mut_ptr(), buffer.len()) };
-        }
-        if size > 1 << 20 {
-            return s;
-        }
-        // The right size, a smaller buffer passed with its own (smaller) size, or NULL.
-        let (len, pass_null) = if g.valid {
-            (size, false)
-        } else {
-            match g.rng.below(4) {
-                0 => (size.saturating_sub(1 + g.rng.below(size.max(1))), false),
-                1 => (size, true),
-                _ => (size, false),
-            }
-        };
-        let mut buffer = vec![0 as fmi2Byte; len.max(1)];
-        let p = if pass_null {
-            std::ptr::null_mut()
-        } else {
-            buffer.as_mut_ptr()
-        };
-        let status = unsafe { fmi2SerializeFMUstate(c, state, p, len) };
-        if status == fmi2OK && !pass_null && len == size {
-            let saved = self
-                .live
-                .iter()
-                .find(|(p, _)| *p == state)
-                .map(|(_, saved)| *saved);
-            if let Some(saved) = saved {
-                let bytes = buffer.iter().map(|&b| b as u8).collect();
-                self.blobs.push((bytes, saved));
-                if self.blobs.len() > 8 {
-                    self.blobs.remove(0);
-                }
-            }
-        }
-        status
-    }
-
-    /// Returns the status, whether a blob that must be refused was accepted, and whether the
-    /// blob was saved after a hostile value was accepted.
-    unsafe fn deserialize(&mut self, g: &mut Gen) -> (fmi2Status, bool, bool) {
-        let c = self.c();
-        let mut slot: fmi2FMUstate = std::ptr::null_mut();
-        let valid_blob = !self.blobs.is_empty() && (g.valid || g.rng.chance(0.5));
-        if valid_blob {
-            let (bytes, saved) = self.blobs[g.rng.below(self.blobs.len())].clone();
-            let tainted = saved.tainted || saved.state == Error;
-            let s = unsafe {
-                fmi2DeSerializeFMUstate(
-                    c,
-                    bytes.as_ptr() as *const fmi2Byte,
-                    bytes.len(),
-                    &mut slot,
-                )
-            };
-            if s <= fmi2Warning {
-                self.live.push((slot, saved));
-            }
-            return (s, false, tainted);
-        }
-        // Bytes that are no state: random, a truncated or bit-flipped real one, or NULL.
-        let mut bytes: Vec<u8> = match self.blobs.first() {
-            Some((b, _)) if g.rng.chance(0.6) => {
-                let mut b = b.clone();
-                if g.rng.chance(0.5) {
-                    b.truncate(g.rng.below(b.len()));
-                } else {
-                    let k = g.rng.below(b.len());
-                    b[k] ^= 1 << g.rng.below(8);
-                }
-                b
-            }
-            _ => (0..g.rng.below(64)).map(|_| g.rng.next() as u8).collect(),
-        };
-        let null = g.rng.chance(0.2);
-        let size = if null {
-            g.rng.pick(&[0, 16, 1 << 34])
-        } else {
-            bytes.len()
-        };
-        bytes.push(0);
-        let p = if null {
-            std::ptr::null()
-        } else {
-            bytes.as_ptr() as *const fmi2Byte
-        };
-        let s = unsafe { fmi2DeSerializeFMUstate(c, p, size, &mut slot) };
-        if s <= fmi2Warning {
-            // Track it so it is freed; it was accepted, which is the failure reported.
-            self.live.push((
-                slot,
-                Saved {
-                    state: self.state,
-                    time: self.time,
-                    tainted: true,
-                },
-            ));
-        }
-        (s, s <= fmi2Warning && !(null && size == 0), false)
     }
 }
 
@@ -1415,10 +1627,7 @@ fn fuzz(seed: u64, budget: u64, watch: &Watch) -> Tally {
                 }
             }
         }
-        for (state, _) in std::mem::take(&mut session.live) {
-            let mut slot = state;
-            unsafe { fmi2FreeFMUstate(session.c(), &mut slot) };
-        }
+        unsafe { session.states.free_all(session.c(), &FMI2_STATES) };
         watch.begin(|| "fmi2FreeInstance".into());
         session.fmu.free();
         watch.end();
