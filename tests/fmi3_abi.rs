@@ -221,3 +221,67 @@ fn fmu_state_round_trips_through_serialization() {
     }
     assert_eq!(first, run_on(&other));
 }
+
+/// After an error an FMI 3.0 instance is Terminated, where fmi3GetFMUState and fmi3SetFMUState
+/// are allowed: a state saved there is restored, whether the error came before initialization
+/// (no simulation ran) or after a reset and a parameter change (the simulation of the earlier
+/// run is stale). Found by tests/fmi_fuzz.rs.
+#[test]
+fn a_state_saved_in_terminated_after_an_error_is_restored() {
+    let unknown = 1_000_000;
+    let before_initialization = Fmu3::new(false);
+    let after_reset = Fmu3::new(true);
+    after_reset.initialize();
+    unsafe {
+        assert_eq!(fmi3Terminate(after_reset.instance), fmi3OK);
+        assert_eq!(fmi3Reset(after_reset.instance), fmi3OK);
+        assert_eq!(
+            fmi3SetBoolean(after_reset.instance, &vr("cushion"), 1, &true, 1),
+            fmi3OK
+        );
+    }
+    for fmu in [&before_initialization, &after_reset] {
+        assert_eq!(fmu.set(unknown, 0.0), fmi3Error);
+        let mut state: fmi3FMUState = std::ptr::null_mut();
+        unsafe {
+            assert_eq!(fmi3GetFMUState(fmu.instance, &mut state), fmi3OK);
+            fmu.clear_messages();
+            assert_eq!(
+                fmi3SetFMUState(fmu.instance, state),
+                fmi3OK,
+                "{:?}",
+                fmu.errors()
+            );
+            assert_eq!(fmi3FreeFMUState(fmu.instance, &mut state), fmi3OK);
+            // Still Terminated: a reset starts a run again.
+            assert_eq!(fmi3Reset(fmu.instance), fmi3OK);
+        }
+        fmu.initialize();
+    }
+}
+
+/// A refusal names the states of FMI 3.0 (one Step Mode, no Error state), not FMI 2.0's.
+#[test]
+fn refusals_name_fmi3_states() {
+    let fmu = Fmu3::new(false);
+    fmu.initialize();
+    assert_eq!(fmu.enter_init(0.0, None), fmi3Error);
+    let errors = fmu.errors();
+    assert_eq!(
+        errors,
+        ["fmi3EnterInitializationMode: not allowed in state StepMode (allowed in [Instantiated])"]
+    );
+    fmu.clear_messages();
+    let mut n = 0;
+    assert_eq!(
+        unsafe { fmi3GetNumberOfContinuousStates(fmu.instance, &mut n) },
+        fmi3Error
+    );
+    assert!(
+        fmu.errors()
+            .iter()
+            .all(|e| !e.contains("StepComplete") && !e.contains("Error")),
+        "{:?}",
+        fmu.errors()
+    );
+}

@@ -1,6 +1,6 @@
-//! A seeded, bounded random-call-sequence fuzzer over the FMI 2.0 C ABI, checked against the
-//! standard's state table (tests/fmi_tables, which tests/fmi_state_machine.rs checks cell by
-//! cell).
+//! A seeded, bounded random-call-sequence fuzzer over the FMI 2.0 and FMI 3.0 C ABIs, each
+//! checked against its standard's state table (tests/fmi_tables, which
+//! tests/fmi_state_machine.rs checks cell by cell); the FMI 3.0 side is in fmi_fuzz/v3.rs.
 //!
 //! The fuzzer runs in a child process (this test binary again, `fuzz_child`), so that a crash
 //! is reported as a failure with the seed instead of killing the test run, and so that anything
@@ -8,7 +8,8 @@
 //! stderr must stay empty. Every call runs under a watchdog: one that does not return within
 //! `SPINE_FUZZ_CALL_SECONDS` (default 2 s; a hang detector, not a performance limit) fails.
 //!
-//! Budget: `SPINE_FUZZ_CALLS` calls (default 100000, a few seconds) from seed `SPINE_FUZZ_SEED`
+//! Budget: `SPINE_FUZZ_CALLS` calls (default 100000, a few seconds; half through each version)
+//! from seed `SPINE_FUZZ_SEED`
 //! (default fixed); `SPINE_FUZZ_MAX_STEP` leaves out larger communication steps (to look past a
 //! known hang).
 //!
@@ -24,6 +25,8 @@
 
 mod fmi_support;
 mod fmi_tables;
+#[path = "fmi_fuzz/v3.rs"]
+mod v3;
 
 use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char, c_void};
@@ -119,6 +122,28 @@ const START_TIMES: &[f64] = &[
     1e300,
     f64::NAN,
     f64::INFINITY,
+];
+/// Instance names: valid, empty, white space only, format directives, not UTF-8.
+const INSTANCE_NAMES: &[&CStr] = &[
+    c"fuzz",
+    c"fuzz",
+    c"two words",
+    c"%s%s%n",
+    c"",
+    c" \t\n",
+    c"fu\xffzz",
+    c"fuzz",
+];
+/// Resource locations (FMI 2.0 URIs, FMI 3.0 paths): none read by the FMU.
+const RESOURCES: &[Option<&CStr>] = &[
+    None,
+    None,
+    Some(c""),
+    Some(c"file:///tmp/resources"),
+    Some(c"file:///tmp/with%20space/"),
+    Some(c"http://example.invalid/resources"),
+    Some(c"file:///tmp/\xff\xfe"),
+    Some(c"not a uri"),
 ];
 /// Counts no caller can back with memory: always passed with NULL pointers.
 const HUGE_COUNTS: &[usize] = &[1 << 30, 1 << 34, 1 << 40, usize::MAX / 8, usize::MAX];
@@ -845,6 +870,12 @@ impl<S: Copy> States<S> {
 /// The status codes both versions share (fmi2Status and fmi3Status).
 const OK: u32 = fmi2OK;
 const WARNING: u32 = fmi2Warning;
+const ERROR: u32 = fmi2Error;
+const _: () = assert!(
+    fmi2OK == spine_ejection::fmi3::fmi3OK
+        && fmi2Warning == spine_ejection::fmi3::fmi3Warning
+        && fmi2Error == spine_ejection::fmi3::fmi3Error
+);
 
 const FMI2_STATES: StateAbi<fmi2Byte> = StateAbi {
     get: fmi2GetFMUstate,
@@ -870,12 +901,13 @@ struct Session {
     tainted: bool,
 }
 
-/// The result of one call, with what it restored when it was fmi2SetFMUstate.
-struct Outcome {
-    status: fmi2Status,
+/// The result of one call, with what it restored when it was SetFMUstate (`S`: the version's
+/// state of the table).
+struct Outcome<S> {
+    status: u32,
     /// Non-finite reals written under fmi2OK, with the name of what they were.
     non_finite: Option<String>,
-    restored: Option<Saved<State>>,
+    restored: Option<Saved<S>>,
     /// A corrupted or foreign state blob that was accepted.
     accepted_bad_blob: bool,
     /// Valid arguments were asked for but could not be made (no live state, no blob).
@@ -906,7 +938,7 @@ impl Session {
     }
 
     /// Calls `f` with arguments from `g`.
-    fn call(&mut self, f: F, g: &mut Gen) -> Outcome {
+    fn call(&mut self, f: F, g: &mut Gen) -> Outcome<State> {
         let c = self.c();
         let mut out = Outcome {
             status: fmi2OK,
@@ -1296,6 +1328,18 @@ struct Tally {
 }
 
 impl Tally {
+    /// Adds the counts and failures of `other`.
+    fn absorb(&mut self, other: Tally) {
+        self.calls += other.calls;
+        self.sequences += other.sequences;
+        for (status, n) in other.statuses {
+            *self.statuses.entry(status).or_default() += n;
+        }
+        for (kind, (n, first)) in other.failures {
+            self.failures.entry(kind).or_insert((0, first)).0 += n;
+        }
+    }
+
     fn fail(&mut self, kind: String, detail: String) {
         let e = self.failures.entry(kind).or_insert((0, detail));
         e.0 += 1;
@@ -1311,51 +1355,43 @@ fn status_name(s: fmi2Status) -> &'static str {
 
 /// Checks the outcome of `f` against the table and moves the session to the state the
 /// standard prescribes. `valid` says the arguments were valid.
-fn check(
-    session: &mut Session,
-    f: F,
-    valid: bool,
-    out: &Outcome,
-    before: usize,
+/// The checks both versions make of one call: the table's verdict against the status, a
+/// logged message with every error, finite values under OK, no corrupted state accepted.
+/// `valid` says the arguments were valid (and the instance untainted); `errors` are the
+/// errors the call logged.
+fn judge<S>(
     tally: &mut Tally,
+    at: &str,
+    allowed: bool,
+    valid: bool,
+    out: &Outcome<S>,
+    errors: impl Fn() -> Vec<String>,
 ) {
-    let (interface, state) = (session.interface, session.state);
-    let ok = allowed(f, interface, state);
     let s = out.status;
     *tally.statuses.entry(status_name(s)).or_default() += 1;
-    let mut at = format!("fmi2{f:?} on a {interface:?} instance in {state:?}");
-    if let Some(saved) = out.restored {
-        at += &format!(" (a state saved in {:?})", saved.state);
-    }
-    if !ok && s != fmi2Error {
+    if !allowed && s != ERROR {
         tally.fail(
             format!("{at}: not allowed by the standard, not refused"),
             format!("returned {}", status_name(s)),
         );
     }
-    let valid = valid && !out.no_valid_arguments && !session.tainted;
-    if ok && valid && s >= fmi2Error {
+    if allowed && valid && s >= ERROR {
         tally.fail(
             format!("{at}: allowed, valid arguments, refused"),
-            format!("{:?}", session.fmu.errors()),
+            format!("{:?}", errors()),
         );
     }
-    if s == fmi2Fatal || s == fmi2Pending || s > fmi2Pending {
+    if s > ERROR {
         tally.fail(format!("{at}: returned {}", status_name(s)), String::new());
     }
-    if s == fmi2Error {
-        let logged = session.fmu.messages()[before..]
-            .iter()
-            .any(|m| m.status == fmi2Error);
-        if !logged {
-            tally.fail(
-                format!("{at}: fmi2Error without an error message"),
-                String::new(),
-            );
-        }
+    if s == ERROR && errors().is_empty() {
+        tally.fail(
+            format!("{at}: an error without an error message"),
+            String::new(),
+        );
     }
     if let Some(what) = &out.non_finite {
-        tally.fail(format!("{at}: non-finite value under fmi2OK"), what.clone());
+        tally.fail(format!("{at}: non-finite value under OK"), what.clone());
     }
     if out.accepted_bad_blob {
         tally.fail(
@@ -1363,6 +1399,20 @@ fn check(
             String::new(),
         );
     }
+}
+
+/// Checks the outcome of `f` against the table and moves the session to the state the
+/// standard prescribes. `valid` says the arguments were valid.
+fn check(session: &mut Session, f: F, valid: bool, out: &Outcome<State>, tally: &mut Tally) {
+    let (interface, state) = (session.interface, session.state);
+    let s = out.status;
+    let mut at = format!("fmi2{f:?} on a {interface:?} instance in {state:?}");
+    if let Some(saved) = out.restored {
+        at += &format!(" (a state saved in {:?})", saved.state);
+    }
+    let valid = valid && !out.no_valid_arguments && !session.tainted;
+    let errors = || session.fmu.errors();
+    judge(tally, &at, allowed(f, interface, state), valid, out, errors);
     let setter = matches!(
         f,
         F::SetReal
@@ -1453,17 +1503,7 @@ impl Watch {
 /// canNotUseMemoryManagementFunctions), a NULL instance and an error message otherwise; a
 /// non-UTF-8 instance name may go either way.
 fn instantiate(g: &mut Gen, watch: &Watch, tally: &mut Tally) -> Option<Session> {
-    let names: [&CStr; 8] = [
-        c"fuzz",
-        c"fuzz",
-        c"two words",
-        c"%s%s%n",
-        c"",
-        c" \t\n",
-        c"fu\xffzz",
-        c"fuzz",
-    ];
-    let name = g.rng.pick(&names);
+    let name = g.rng.pick(INSTANCE_NAMES);
     let interface = g.rng.pick(&[CoSimulation, ModelExchange]);
     let fmu_type = if g.rng.chance(0.05) {
         g.rng.pick(&[2, 7, u32::MAX])
@@ -1476,16 +1516,7 @@ fn instantiate(g: &mut Gen, watch: &Watch, tally: &mut Tally) -> Option<Session>
         1 => Some(c"{00000000-0000-0000-0000-000000000000}"),
         _ => Some(&guid_c),
     };
-    let resources: Option<&CStr> = g.rng.pick(&[
-        None,
-        None,
-        Some(c""),
-        Some(c"file:///tmp/resources"),
-        Some(c"file:///tmp/with%20space/"),
-        Some(c"http://example.invalid/resources"),
-        Some(c"file:///tmp/\xff\xfe"),
-        Some(c"not a uri"),
-    ]);
+    let resources = g.rng.pick(RESOURCES);
     let no_memory_functions = g.rng.chance(0.05);
     let logging_on = g.rng.chance(0.3);
     let blank = name.to_bytes().iter().all(|b| b.is_ascii_whitespace());
@@ -1597,13 +1628,12 @@ fn fuzz(seed: u64, budget: u64, watch: &Watch) -> Tally {
         for _ in 0..length {
             let f = choose(&mut g, &session);
             g.valid = g.rng.chance(0.6);
-            let before = session.fmu.messages().len();
             let (interface, state, valid) = (session.interface, session.state, g.valid);
             watch.begin(|| format!("fmi2{f:?} on {interface:?} in {state:?} (valid: {valid})"));
             let out = session.call(f, &mut g);
             watch.end();
             tally.calls += 1;
-            check(&mut session, f, valid, &out, before, &mut tally);
+            check(&mut session, f, valid, &out, &mut tally);
             // The messages are checked as they come, then dropped (long runs stay flat).
             session.fmu.assert_messages_well_formed();
             session.fmu.clear_messages();
@@ -1648,7 +1678,12 @@ fn fuzz_child() {
     });
     let worker = {
         let watch = Arc::clone(&watch);
-        std::thread::spawn(move || fuzz(seed, budget, &watch))
+        // The budget split between the versions.
+        std::thread::spawn(move || {
+            let fmi2 = fuzz(seed, budget / 2, &watch);
+            let fmi3 = v3::fuzz(seed, budget - budget / 2, &watch);
+            (fmi2, fmi3)
+        })
     };
     while !worker.is_finished() {
         std::thread::sleep(Duration::from_millis(20));
@@ -1670,18 +1705,22 @@ fn fuzz_child() {
             }
         }
     }
-    let tally = worker.join().expect("the fuzzer itself does not panic");
-    let statuses: Vec<String> = tally
-        .statuses
-        .iter()
-        .map(|(s, n)| format!("{s} {n}"))
-        .collect();
-    println!(
-        "FUZZ SUMMARY seed {seed:#x}: {} calls in {} sequences; statuses: {}",
-        tally.calls,
-        tally.sequences,
-        statuses.join(", ")
-    );
+    let (fmi2, fmi3) = worker.join().expect("the fuzzer itself does not panic");
+    let mut tally = Tally::default();
+    for (version, part) in [("FMI 2.0", fmi2), ("FMI 3.0", fmi3)] {
+        let statuses: Vec<String> = part
+            .statuses
+            .iter()
+            .map(|(s, n)| format!("{s} {n}"))
+            .collect();
+        println!(
+            "FUZZ SUMMARY {version} seed {seed:#x}: {} calls in {} sequences; statuses: {}",
+            part.calls,
+            part.sequences,
+            statuses.join(", ")
+        );
+        tally.absorb(part);
+    }
     for line in report(&tally).lines() {
         println!("FUZZ FAILURE {line}");
     }
@@ -1697,7 +1736,12 @@ fn random_call_sequences() {
     let lines: Vec<&str> = stdout.lines().filter(|l| l.starts_with("FUZZ")).collect();
     println!("{}", lines.join("\n"));
     assert!(
-        child.status.success() && lines.iter().any(|l| l.starts_with("FUZZ SUMMARY")),
+        child.status.success()
+            && lines
+                .iter()
+                .filter(|l| l.starts_with("FUZZ SUMMARY"))
+                .count()
+                == 2,
         "the fuzzer crashed or hung ({}):\n{}\n{stderr}",
         child.status,
         lines.join("\n")

@@ -357,46 +357,18 @@ impl Version for Fmu3 {
         guid: Option<&CStr>,
         resources: Option<&CStr>,
     ) -> Result<Self, Vec<(u32, String)>> {
-        // The token NULL rather than the FMU's own when `guid` is None.
-        let token = guid.unwrap_or(c"");
-        let recorder = Box::<fmi_support::fmi3::Recorder>::default();
         let args = Instantiation {
             name,
-            token: Some(token),
+            token: guid,
             resources,
             ..Instantiation::default()
         };
-        let instance = if guid.is_some() {
-            fmi_support::fmi3::instantiate(&args, &recorder)
-        } else {
-            unsafe {
-                fmi3InstantiateCoSimulation(
-                    name.as_ptr(),
-                    std::ptr::null(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    recorder.environment(),
-                    Some(fmi_support::fmi3::record),
-                    None,
-                )
-            }
-        };
-        if instance.is_null() {
+        Fmu3::try_new(&args).map_err(|recorder| {
             let messages = recorder.messages.lock().unwrap();
-            return Err(messages
+            messages
                 .iter()
                 .map(|m| (m.status, m.text.clone()))
-                .collect());
-        }
-        Ok(Fmu3 {
-            instance,
-            recorder,
-            model_exchange: false,
+                .collect()
         })
     }
     fn enter_init(&self, start: f64, stop: Option<f64>) -> u32 {

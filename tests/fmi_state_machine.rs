@@ -5,8 +5,9 @@
 //! Each cell brings a fresh instance to its state, makes the call with valid arguments and
 //! asserts the exact status: where the standard forbids the call, fmi2Error/fmi3Error with a
 //! logged message naming the function; where it allows it, the status the standard gives for
-//! this FMU (fmi2Discard for a status the FMU cannot give, FMI 2.0 section 4.2.3; an error for a
-//! type the FMU has no variable of, since no value reference of it is valid), and then the
+//! this FMU (fmi2Discard for a status the FMU cannot give, FMI 2.0 section 4.2.3; FMI 2.0: an
+//! error for a type the FMU has no variable of, since no value reference of it is valid; FMI
+//! 3.0 calls those with no value reference, which must succeed), and then the
 //! instance must be in the state the call leads to and carry on from there to a terminated run
 //! without an error. `cargo test --release --test fmi_state_machine -- --nocapture` prints the
 //! number of cells.
@@ -469,17 +470,10 @@ mod v3 {
     use crate::fmi_tables::fmi3::{F, State, TABLE, allowed, states};
     use spine_ejection::fmi3::*;
 
-    /// The types the FMU has variables of.
-    fn when_allowed(f: F) -> Expect {
-        use F::*;
-        match f {
-            GetFloat32 | GetInt8 | GetUInt8 | GetInt16 | GetUInt16 | GetInt32 | GetUInt32
-            | GetUInt64 | GetString | GetBinary | SetFloat32 | SetInt8 | SetUInt8 | SetInt16
-            | SetUInt16 | SetInt32 | SetUInt32 | SetUInt64 | SetString | SetBinary => {
-                Expect::Refused
-            }
-            _ => Expect::Ok,
-        }
+    /// Every allowed call succeeds: the getters and setters of the types the FMU has no
+    /// variables of are called with no value reference.
+    fn when_allowed(_: F) -> Expect {
+        Expect::Ok
     }
 
     unsafe fn instantiate(model_exchange: bool, recorder: &Recorder) -> fmi3Instance {
@@ -613,14 +607,15 @@ mod v3 {
         let (mut d, mut n) = (f64::NAN, 0usize);
         let (mut flag, mut flag2, mut flag3, mut flag4) = (true, true, true, true);
         let status = |ok: bool| if ok { fmi3OK } else { fmi3Error };
+        // The types the FMU has no variables of: with no value reference, the one valid call.
         macro_rules! get_none {
             ($get:ident, $zero:expr) => {{
                 let mut v = [$zero];
-                $get(i, &input, 1, v.as_mut_ptr(), 1)
+                $get(i, &input, 0, v.as_mut_ptr(), 0)
             }};
         }
         macro_rules! set_none {
-            ($set:ident, $value:expr) => {{ $set(i, &input, 1, [$value].as_ptr(), 1) }};
+            ($set:ident, $value:expr) => {{ $set(i, &input, 0, [$value].as_ptr(), 0) }};
         }
         unsafe {
             match f {
@@ -689,11 +684,11 @@ mod v3 {
                 F::GetString => get_none!(fmi3GetString, std::ptr::null()),
                 F::GetBinary => {
                     let (mut size, mut v) = (0usize, std::ptr::null());
-                    fmi3GetBinary(i, &input, 1, &mut size, &mut v, 1)
+                    fmi3GetBinary(i, &input, 0, &mut size, &mut v, 0)
                 }
                 F::GetClock => {
                     let mut v = false;
-                    fmi3GetClock(i, &input, 1, &mut v)
+                    fmi3GetClock(i, &input, 0, &mut v)
                 }
                 F::SetFloat64 => {
                     let (vr, v) = if settable {
@@ -722,9 +717,9 @@ mod v3 {
                 F::SetString => set_none!(fmi3SetString, c"text".as_ptr()),
                 F::SetBinary => {
                     let byte = 0u8;
-                    fmi3SetBinary(i, &input, 1, &1, [&byte as *const u8].as_ptr(), 1)
+                    fmi3SetBinary(i, &input, 0, &1, [&byte as *const u8].as_ptr(), 0)
                 }
-                F::SetClock => fmi3SetClock(i, &input, 1, &true),
+                F::SetClock => fmi3SetClock(i, &input, 0, &true),
                 F::GetNumberOfVariableDependencies => {
                     fmi3GetNumberOfVariableDependencies(i, output, &mut n)
                 }

@@ -14,7 +14,8 @@ use std::path::PathBuf;
 use crate::ffi::{self, slice, slice_mut, write};
 use crate::interface::description::NUMBER_OF_EVENT_INDICATORS;
 use crate::interface::instance::{
-    ALL_PHASES, CATEGORY_ERROR, COUNT_PHASES, FMI3_GET_PHASES, SET_PHASES, c_string,
+    ALL_PHASES, CATEGORY_ERROR, COUNT_PHASES, DISCRETE_SET_PHASES, FMI3_GET_PHASES, SET_PHASES,
+    c_string,
 };
 use crate::interface::variables::{Kind, STATE_COUNT, TIME, lookup};
 use crate::interface::{FmiVersion, Instance, InterfaceType, LogSink, Status};
@@ -417,9 +418,10 @@ scalar_get_set!(
     |inst: &mut Fmi3Instance, vrs, values| inst.set_boolean(vrs, values)
 );
 
-/// The getter and setter of a type the FMU has no variable of.
+/// The getter and setter of a type the FMU has no variable of; the setter is allowed where
+/// `$set_phases` says (the discrete types not in Continuous-Time Mode, FMI 3.0 section 3.2.1).
 macro_rules! no_variables_of_type {
-    ($get:ident, $set:ident, $ty:ty) => {
+    ($get:ident, $set:ident, $ty:ty, $set_phases:expr) => {
         on_instance! {
             fn $get(
                 instance: fmi3Instance,
@@ -442,7 +444,7 @@ macro_rules! no_variables_of_type {
                 values: *const $ty,
                 nValues: usize,
             ) |inst| {
-                inst.require(SET_PHASES)?;
+                inst.require($set_phases)?;
                 unsafe { slice(values, nValues, "values") }?;
                 let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
                 none_of_type(stringify!($ty), vrs)
@@ -451,15 +453,35 @@ macro_rules! no_variables_of_type {
     };
 }
 
-no_variables_of_type!(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32);
-no_variables_of_type!(fmi3GetInt8, fmi3SetInt8, fmi3Int8);
-no_variables_of_type!(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8);
-no_variables_of_type!(fmi3GetInt16, fmi3SetInt16, fmi3Int16);
-no_variables_of_type!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16);
-no_variables_of_type!(fmi3GetInt32, fmi3SetInt32, fmi3Int32);
-no_variables_of_type!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32);
-no_variables_of_type!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64);
-no_variables_of_type!(fmi3GetString, fmi3SetString, fmi3String);
+no_variables_of_type!(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32, SET_PHASES);
+no_variables_of_type!(fmi3GetInt8, fmi3SetInt8, fmi3Int8, DISCRETE_SET_PHASES);
+no_variables_of_type!(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8, DISCRETE_SET_PHASES);
+no_variables_of_type!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, DISCRETE_SET_PHASES);
+no_variables_of_type!(
+    fmi3GetUInt16,
+    fmi3SetUInt16,
+    fmi3UInt16,
+    DISCRETE_SET_PHASES
+);
+no_variables_of_type!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, DISCRETE_SET_PHASES);
+no_variables_of_type!(
+    fmi3GetUInt32,
+    fmi3SetUInt32,
+    fmi3UInt32,
+    DISCRETE_SET_PHASES
+);
+no_variables_of_type!(
+    fmi3GetUInt64,
+    fmi3SetUInt64,
+    fmi3UInt64,
+    DISCRETE_SET_PHASES
+);
+no_variables_of_type!(
+    fmi3GetString,
+    fmi3SetString,
+    fmi3String,
+    DISCRETE_SET_PHASES
+);
 
 on_instance! {
     fn fmi3GetBinary(
@@ -484,32 +506,35 @@ on_instance! {
         _values: *const fmi3Binary,
         _nValues: usize,
     ) |inst| {
-        inst.require(SET_PHASES)?;
+        inst.require(DISCRETE_SET_PHASES)?;
         none_of_type("fmi3Binary", unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?)
     }
 }
 
 on_instance! {
+    /// The FMU has no clocks, so no call is allowed in any state (not even one without value
+    /// references).
     fn fmi3GetClock(
         instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
+        _valueReferences: *const fmi3ValueReference,
+        _nValueReferences: usize,
         _values: *mut fmi3Clock,
     ) |inst| {
-        inst.require(FMI3_GET_PHASES)?;
-        none_of_type("fmi3Clock", unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?)
+        inst.require(ALL_PHASES)?;
+        Err("the FMU has no clocks".into())
     }
 }
 
 on_instance! {
+    /// As fmi3GetClock.
     fn fmi3SetClock(
         instance: fmi3Instance,
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
+        _valueReferences: *const fmi3ValueReference,
+        _nValueReferences: usize,
         _values: *const fmi3Clock,
     ) |inst| {
-        inst.require(SET_PHASES)?;
-        none_of_type("fmi3Clock", unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?)
+        inst.require(ALL_PHASES)?;
+        Err("the FMU has no clocks".into())
     }
 }
 

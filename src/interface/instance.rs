@@ -590,13 +590,36 @@ impl<S: LogSink> Instance<S> {
 
     pub(crate) fn require(&self, allowed: &[Phase]) -> Result<(), String> {
         if allowed.contains(&self.phase) {
-            Ok(())
-        } else {
-            Err(format!(
-                "not allowed in state {:?} (allowed in {:?})",
-                self.phase, allowed
-            ))
+            return Ok(());
         }
+        let mut names: Vec<&str> = Vec::new();
+        for name in allowed.iter().filter_map(|&p| Self::state_name(p)) {
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        Err(format!(
+            "not allowed in state {} (allowed in [{}])",
+            Self::state_name(self.phase).unwrap_or("Error"),
+            names.join(", ")
+        ))
+    }
+
+    /// The standard's name of the state `phase` is: FMI 3.0 has one Step Mode where FMI 2.0
+    /// tells stepComplete from stepFailed, and no Error state.
+    fn state_name(phase: Phase) -> Option<&'static str> {
+        Some(match (S::VERSION, phase) {
+            (FmiVersion::Fmi3, Phase::StepComplete | Phase::StepFailed) => "StepMode",
+            (FmiVersion::Fmi3, Phase::Error) => return None,
+            (_, Phase::Instantiated) => "Instantiated",
+            (_, Phase::InitializationMode) => "InitializationMode",
+            (_, Phase::StepComplete) => "StepComplete",
+            (_, Phase::StepFailed) => "StepFailed",
+            (_, Phase::Terminated) => "Terminated",
+            (_, Phase::Error) => "Error",
+            (_, Phase::EventMode) => "EventMode",
+            (_, Phase::ContinuousTimeMode) => "ContinuousTimeMode",
+        })
     }
 
     pub(crate) fn set_debug_logging<'a>(
@@ -1456,17 +1479,21 @@ impl<S: LogSink> Instance<S> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             last_successful_time: self.last_successful_time,
-            simulation: match self.phase {
-                Phase::Instantiated | Phase::InitializationMode => None,
-                _ => self.simulation.as_ref().map(|(_, s)| s.state().clone()),
-            },
-            modes: match self.phase {
-                Phase::Instantiated | Phase::InitializationMode => None,
-                _ => self
-                    .simulation
-                    .as_ref()
-                    .and_then(|(_, s)| s.modal_coordinates()),
-            },
+            simulation: self.running().map(|s| s.state().clone()),
+            modes: self.running().and_then(|s| s.modal_coordinates()),
+        }
+    }
+
+    /// The simulation the instance runs: none before initialization, nor when the parameters
+    /// changed since it was built (an error after a reset and new parameters left it stale).
+    fn running(&self) -> Option<&Simulation> {
+        match self.phase {
+            Phase::Instantiated | Phase::InitializationMode => None,
+            _ => self
+                .simulation
+                .as_ref()
+                .filter(|(p, _)| *p == self.parameters)
+                .map(|(_, s)| s),
         }
     }
 
@@ -1573,7 +1600,8 @@ impl<S: LogSink> Instance<S> {
             }
         } else if !matches!(
             snapshot.phase,
-            Phase::Instantiated | Phase::InitializationMode
+            // Terminated and Error also when an error ended the run before initialization.
+            Phase::Instantiated | Phase::InitializationMode | Phase::Terminated | Phase::Error
         ) {
             return Err("the FMU state has no simulation state for its phase".into());
         } else if let Some((_, sim)) = &mut self.simulation {

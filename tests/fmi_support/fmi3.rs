@@ -2,7 +2,7 @@
 //! fmi3* functions the rlib exports), with a logger that records every message.
 
 use std::ffi::{CStr, CString, c_char};
-use std::sync::Mutex;
+use std::sync::{LazyLock, Mutex};
 
 use spine_ejection::fmi2::interface::GUID;
 use spine_ejection::fmi3::*;
@@ -66,11 +66,15 @@ pub unsafe extern "C" fn record(
     recorder.messages.lock().unwrap().push(message);
 }
 
+/// The FMU's instantiationToken.
+pub static TOKEN: LazyLock<CString> = LazyLock::new(|| CString::new(GUID).unwrap());
+
 /// The arguments of an instantiation; [`Instantiation::default`] is a valid one.
 #[derive(Clone)]
 pub struct Instantiation<'a> {
     pub name: &'a CStr,
     pub model_exchange: bool,
+    /// NULL when None.
     pub token: Option<&'a CStr>,
     pub resources: Option<&'a CStr>,
     pub logging_on: bool,
@@ -85,7 +89,7 @@ impl Default for Instantiation<'_> {
         Instantiation {
             name: c"spine3",
             model_exchange: false,
-            token: None,
+            token: Some(&TOKEN),
             resources: None,
             logging_on: false,
             event_mode_used: false,
@@ -94,11 +98,10 @@ impl Default for Instantiation<'_> {
     }
 }
 
-/// fmi3InstantiateModelExchange or fmi3InstantiateCoSimulation with `args` (the token the
-/// FMU's own when `args.token` is None), logging to `recorder`.
+/// fmi3InstantiateModelExchange or fmi3InstantiateCoSimulation with `args`, logging to
+/// `recorder`.
 pub fn instantiate(args: &Instantiation, recorder: &Recorder) -> fmi3Instance {
-    let guid = CString::new(GUID).unwrap();
-    let token = args.token.unwrap_or(&guid).as_ptr();
+    let token = args.token.map_or(std::ptr::null(), |t| t.as_ptr());
     let resources = args.resources.map_or(std::ptr::null(), |r| r.as_ptr());
     let required = if args.required_intermediate.is_empty() {
         std::ptr::null()
