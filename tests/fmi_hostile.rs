@@ -1,7 +1,8 @@
-//! Hostile but legal parameters, step sizes, times and arguments (the cases of the
-//! dependable-FMU issue), each of which must be refused cleanly, with an error naming what is
-//! wrong, or complete correctly within a second; a refused instance must then come back with
-//! a reset (FMI 2.0's Error state and FMI 3.0's Terminated both allow it) and run correctly.
+//! Hostile but legal parameters, step sizes, times, continuous states, FMU states and arguments
+//! (the cases of the dependable-FMU issue), each of which must be refused cleanly, with an
+//! error naming what is wrong, or complete correctly (finite values under OK) within a second;
+//! a refused instance must then come back with a reset (FMI 2.0's Error state and FMI 3.0's
+//! Terminated both allow it) and run correctly.
 //! Every case that both FMI versions can express is written once, generic over [`Version`],
 //! and run through the FMI 2.0 and the FMI 3.0 functions.
 //!
@@ -23,7 +24,7 @@ use std::time::Duration;
 
 use fmi_support::fmi3::{Fmu3, Instantiation};
 use fmi_support::*;
-use spine_ejection::fmi2::interface::{GUID, TIME};
+use spine_ejection::fmi2::interface::{GUID, STATE_COUNT, TIME};
 use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::*;
 
@@ -92,6 +93,16 @@ fn cases() -> Vec<Case> {
         "SetDebugLogging nCategories = 2^34" => huge_categories();
         "output derivatives nvr = 2^34" => huge_output_derivatives();
         "GetDirectionalDerivative nUnknown = 2^30" => huge_directional();
+        "Model Exchange: time = NaN" => bad_time(f64::NAN);
+        "Model Exchange: time = -inf" => bad_time(f64::NEG_INFINITY);
+        "Model Exchange: a continuous state NaN" => states_case(f64::NAN, STATE_COUNT);
+        "Model Exchange: continuous states 1e300" => states_case(1e300, STATE_COUNT);
+        "Model Exchange: one continuous state too many" => states_case(0.0, STATE_COUNT + 1);
+        "Model Exchange: one continuous state too few" => states_case(0.0, STATE_COUNT - 1);
+        "SetFMUState(NULL)" => null_fmu_state();
+        "a truncated serialized FMU state" => bad_blob(Corruption::Truncate);
+        "a serialized FMU state with a flipped bit" => bad_blob(Corruption::FlipBit);
+        "a serialized FMU state with a byte appended" => bad_blob(Corruption::Append);
     };
     cases.extend_from_slice(&[
         (
@@ -182,9 +193,28 @@ trait Version: Sized {
     /// Sets an unknown value reference on a raw instance: an error.
     unsafe fn set_unknown(c: *mut c_void) -> u32;
 
+    /// A Model Exchange instance with valid arguments.
+    fn model_exchange() -> Self;
+    /// Initializes a Model Exchange instance and enters Continuous-Time Mode, asserting success.
+    fn to_continuous_time_mode(&self);
+    fn set_time(&self, t: f64) -> u32;
+    fn set_states(&self, x: &[f64]) -> u32;
+    /// The derivatives, asserting the call succeeds.
+    fn derivatives(&self) -> Vec<f64>;
+    /// A new FMU state, asserting success.
+    fn get_state(&self) -> *mut c_void;
+    fn set_state(&self, state: *mut c_void) -> u32;
+    /// Its serialised form, asserting success.
+    fn serialize(&self, state: *mut c_void) -> Vec<u8>;
+    /// A new FMU state from `bytes`, or the status.
+    fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, u32>;
+
     fn get_real(&self, name: &str) -> f64 {
         self.get_reals(&[vr(name)])[0]
     }
+
+    /// Forgets the messages so far.
+    fn clear(&self);
 
     fn errors(&self) -> Vec<String> {
         let messages = self.messages();
@@ -345,6 +375,44 @@ impl Version for Fmu {
         let (bad, v) = (1_000_000u32, 0.0);
         unsafe { fmi2SetReal(c, &bad, 1, &v) }
     }
+    fn clear(&self) {
+        self.clear_messages()
+    }
+    fn model_exchange() -> Self {
+        Fmu::try_new("spine", fmi2ModelExchange, GUID, None, false, |_| {})
+            .0
+            .expect("instantiation succeeds")
+    }
+    fn to_continuous_time_mode(&self) {
+        Version::initialize(self);
+        let mut info = fmi2EventInfo::default();
+        assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, fmi2OK);
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, fmi2OK);
+    }
+    fn set_time(&self, t: f64) -> u32 {
+        unsafe { fmi2SetTime(self.c, t) }
+    }
+    fn set_states(&self, x: &[f64]) -> u32 {
+        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) }
+    }
+    fn derivatives(&self) -> Vec<f64> {
+        let mut dx = vec![f64::NAN; STATE_COUNT];
+        let status = unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), dx.len()) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        dx
+    }
+    fn get_state(&self) -> *mut c_void {
+        Fmu::get_state(self)
+    }
+    fn set_state(&self, state: *mut c_void) -> u32 {
+        Fmu::set_state(self, state)
+    }
+    fn serialize(&self, state: *mut c_void) -> Vec<u8> {
+        Fmu::serialize(self, state)
+    }
+    fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, u32> {
+        Fmu::deserialize(self, bytes)
+    }
 }
 
 impl Version for Fmu3 {
@@ -393,12 +461,7 @@ impl Version for Fmu3 {
         unsafe { fmi3SetBoolean(self.instance, &vr("cushion"), 1, &on, 1) }
     }
     fn do_step(&self, t: f64, h: f64) -> u32 {
-        let (status, last) = self.step(t, h);
-        if status <= fmi3Discard && !last.is_finite() {
-            // Reported as an error of the call: lastSuccessfulTime must be a time.
-            return fmi3Fatal;
-        }
-        status
+        self.step(t, h).0
     }
     fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
         self.get(vrs)
@@ -473,6 +536,59 @@ impl Version for Fmu3 {
         let (bad, v) = (1_000_000u32, 0.0);
         unsafe { fmi3SetFloat64(c, &bad, 1, &v, 1) }
     }
+    fn clear(&self) {
+        self.clear_messages()
+    }
+    fn model_exchange() -> Self {
+        Fmu3::new(true)
+    }
+    fn to_continuous_time_mode(&self) {
+        Version::initialize(self);
+        assert_eq!(
+            unsafe { fmi3EnterContinuousTimeMode(self.instance) },
+            fmi3OK
+        );
+    }
+    fn set_time(&self, t: f64) -> u32 {
+        unsafe { fmi3SetTime(self.instance, t) }
+    }
+    fn set_states(&self, x: &[f64]) -> u32 {
+        unsafe { fmi3SetContinuousStates(self.instance, x.as_ptr(), x.len()) }
+    }
+    fn derivatives(&self) -> Vec<f64> {
+        let mut dx = vec![f64::NAN; STATE_COUNT];
+        let status =
+            unsafe { fmi3GetContinuousStateDerivatives(self.instance, dx.as_mut_ptr(), dx.len()) };
+        assert_eq!(status, fmi3OK, "{:?}", self.errors());
+        dx
+    }
+    fn get_state(&self) -> *mut c_void {
+        let mut state = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi3GetFMUState(self.instance, &mut state) },
+            fmi3OK
+        );
+        state
+    }
+    fn set_state(&self, state: *mut c_void) -> u32 {
+        unsafe { fmi3SetFMUState(self.instance, state) }
+    }
+    fn serialize(&self, state: *mut c_void) -> Vec<u8> {
+        let mut size = 0;
+        let s = unsafe { fmi3SerializedFMUStateSize(self.instance, state, &mut size) };
+        assert_eq!(s, fmi3OK);
+        let mut bytes = vec![0; size];
+        let s = unsafe { fmi3SerializeFMUState(self.instance, state, bytes.as_mut_ptr(), size) };
+        assert_eq!(s, fmi3OK);
+        bytes
+    }
+    fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void, u32> {
+        let mut state = std::ptr::null_mut();
+        let s = unsafe {
+            fmi3DeserializeFMUState(self.instance, bytes.as_ptr(), bytes.len(), &mut state)
+        };
+        if s == fmi3OK { Ok(state) } else { Err(s) }
+    }
 }
 
 // ------------------------------------------------------------------------------------------
@@ -485,6 +601,17 @@ enum Went {
 }
 
 fn expect<V: Version>(fmu: &V, status: u32, call: &str, name: &str) -> Result<Went, String> {
+    expect_then(fmu, status, call, name, recovers)
+}
+
+/// As [`expect`], with `recover` the check that a refused instance comes back.
+fn expect_then<V: Version>(
+    fmu: &V,
+    status: u32,
+    call: &str,
+    name: &str,
+    recover: fn(&V) -> Verdict,
+) -> Result<Went, String> {
     let call = format!("{}{call}", V::PREFIX);
     match status {
         OK => Ok(Went::Through),
@@ -493,7 +620,7 @@ fn expect<V: Version>(fmu: &V, status: u32, call: &str, name: &str) -> Result<We
             if !errors.iter().any(|e| e.contains(name)) {
                 return Err(format!("{call} refused without naming {name}: {errors:?}"));
             }
-            recovers(fmu).map_err(|e| format!("after {call} was refused: {e}"))?;
+            recover(fmu).map_err(|e| format!("after {call} was refused: {e}"))?;
             Ok(Went::Refused)
         }
         s => Err(format!("{call} returned status {s}: {:?}", fmu.messages())),
@@ -884,6 +1011,107 @@ fn non_utf8_resources<V: Version>() -> Verdict {
     }
     fmu.initialize();
     Ok(())
+}
+
+// --- Model Exchange and FMU states ----------------------------------------------------------
+
+/// After an error, a Model Exchange instance: a reset brings it back, and its derivatives in
+/// Continuous-Time Mode are finite.
+fn recovers_in_model_exchange<V: Version>(fmu: &V) -> Verdict {
+    let status = fmu.reset();
+    if status != OK {
+        return Err(format!("reset: status {status}: {:?}", fmu.errors()));
+    }
+    fmu.to_continuous_time_mode();
+    if fmu.set_time(1e-3) != OK {
+        return Err(format!("after a reset, SetTime: {:?}", fmu.errors()));
+    }
+    match fmu.derivatives().iter().position(|d| !d.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(format!("after a reset: derivative {k} is not finite")),
+    }
+}
+
+/// A time that is no time: refused, naming it.
+fn bad_time<V: Version>(t: f64) -> Verdict {
+    let fmu = V::model_exchange();
+    fmu.to_continuous_time_mode();
+    let status = fmu.set_time(t);
+    if status != ERROR {
+        return Err(format!("SetTime({t}): status {status}, not refused"));
+    }
+    expect_then(&fmu, status, "SetTime", "time", recovers_in_model_exchange).map(|_| ())
+}
+
+/// `n` continuous states of `value` each: refused naming the states or their count, or
+/// accepted with finite derivatives.
+fn states_case<V: Version>(value: f64, n: usize) -> Verdict {
+    let fmu = V::model_exchange();
+    fmu.to_continuous_time_mode();
+    let x = vec![value; n];
+    let status = fmu.set_states(&x);
+    let needle = if n == STATE_COUNT {
+        "state"
+    } else {
+        "continuous states"
+    };
+    if let Went::Refused = expect_then(
+        &fmu,
+        status,
+        "SetContinuousStates",
+        needle,
+        recovers_in_model_exchange,
+    )? {
+        return Ok(());
+    }
+    match fmu.derivatives().iter().position(|d| !d.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(format!("derivative {k} is not finite under OK")),
+    }
+}
+
+fn null_fmu_state<V: Version>() -> Verdict {
+    let fmu = V::co_simulation();
+    fmu.initialize();
+    let status = fmu.set_state(std::ptr::null_mut());
+    if status != ERROR {
+        return Err(format!("status {status}, not refused"));
+    }
+    expect(&fmu, status, "SetFMUstate", "NULL").map(|_| ())
+}
+
+/// How a serialised state is spoilt.
+#[derive(Clone, Copy)]
+enum Corruption {
+    Truncate,
+    FlipBit,
+    Append,
+}
+
+/// A serialised state after a few steps, spoilt: refused with a message, no FMU state made;
+/// the instance comes back with a reset.
+fn bad_blob<V: Version>(corruption: Corruption) -> Verdict {
+    let fmu = V::co_simulation();
+    fmu.initialize();
+    for k in 0..10 {
+        assert_eq!(fmu.set_real("seat_acceleration", 100.0), OK);
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    let state = fmu.get_state();
+    let mut bytes = fmu.serialize(state);
+    match corruption {
+        Corruption::Truncate => bytes.truncate(bytes.len() / 2),
+        Corruption::FlipBit => {
+            let middle = bytes.len() / 2;
+            bytes[middle] ^= 0x10;
+        }
+        Corruption::Append => bytes.push(0),
+    }
+    fmu.clear();
+    match fmu.deserialize(&bytes) {
+        Ok(_) => Err("accepted".into()),
+        Err(status) => expect(&fmu, status, "DeSerializeFMUstate", "serialized state").map(|_| ()),
+    }
 }
 
 // --- FMI 3.0's own instantiation arguments --------------------------------------------------

@@ -251,6 +251,7 @@ impl Fmu3 {
         };
         if s <= fmi3Discard {
             assert!(!(event || terminate || early), "fmi3DoStep raised a flag");
+            assert!(last.is_finite(), "lastSuccessfulTime {last}");
         }
         (s, last)
     }
