@@ -4,130 +4,11 @@
 
 mod fmi_support;
 
-use std::ffi::{CStr, CString, c_char};
-use std::sync::Mutex;
-
+use fmi_support::fmi3::Fmu3;
 use fmi_support::*;
 use spine_ejection::fmi2::interface::{GUID, TIME};
 use spine_ejection::fmi2::{fmi2OK, fmi2SetRealInputDerivatives};
 use spine_ejection::fmi3::*;
-
-/// Messages received by the FMI 3.0 logger: (status, category, message).
-type Log = Mutex<Vec<(fmi3Status, String, String)>>;
-
-unsafe extern "C" fn record(
-    environment: fmi3InstanceEnvironment,
-    status: fmi3Status,
-    category: fmi3String,
-    message: fmi3String,
-) {
-    let log = unsafe { &*(environment as *const Log) };
-    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    log.lock()
-        .unwrap()
-        .push((status, text(category), text(message)));
-}
-
-struct Fmu3 {
-    instance: fmi3Instance,
-    log: Box<Log>,
-}
-
-impl Fmu3 {
-    fn new(model_exchange: bool) -> Fmu3 {
-        let log = Box::<Log>::default();
-        let name = CString::new("spine3").unwrap();
-        let token = CString::new(GUID).unwrap();
-        let environment = &*log as *const Log as fmi3InstanceEnvironment;
-        let instance = unsafe {
-            if model_exchange {
-                fmi3InstantiateModelExchange(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    environment,
-                    Some(record),
-                )
-            } else {
-                fmi3InstantiateCoSimulation(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    environment,
-                    Some(record),
-                    None,
-                )
-            }
-        };
-        assert!(!instance.is_null(), "{:?}", log.lock().unwrap());
-        Fmu3 { instance, log }
-    }
-
-    fn initialize(&self) {
-        let s = unsafe { fmi3EnterInitializationMode(self.instance, false, 0.0, 0.0, false, 0.0) };
-        assert_eq!(s, fmi3OK);
-        assert_eq!(unsafe { fmi3ExitInitializationMode(self.instance) }, fmi3OK);
-    }
-
-    fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut values = vec![0.0; vrs.len()];
-        let s = unsafe {
-            fmi3GetFloat64(
-                self.instance,
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-                values.len(),
-            )
-        };
-        assert_eq!(s, fmi3OK, "{:?}", self.log.lock().unwrap());
-        values
-    }
-
-    fn set(&self, vr: u32, value: f64) -> fmi3Status {
-        unsafe { fmi3SetFloat64(self.instance, &vr, 1, &value, 1) }
-    }
-
-    fn step(&self, t: f64, h: f64) -> (fmi3Status, f64) {
-        let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
-        let s = unsafe {
-            fmi3DoStep(
-                self.instance,
-                t,
-                h,
-                true,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
-            )
-        };
-        assert!(!(event || terminate || early));
-        (s, last)
-    }
-
-    fn errors(&self) -> Vec<String> {
-        let log = self.log.lock().unwrap();
-        log.iter()
-            .filter(|(s, _, _)| *s == fmi3Error)
-            .map(|(_, _, m)| m.clone())
-            .collect()
-    }
-}
-
-impl Drop for Fmu3 {
-    fn drop(&mut self) {
-        unsafe { fmi3FreeInstance(self.instance) };
-    }
-}
 
 const H: f64 = 1e-3;
 
@@ -339,4 +220,68 @@ fn fmu_state_round_trips_through_serialization() {
         assert_eq!(fmi3FreeFMUState(fmu.instance, &mut state), fmi3OK);
     }
     assert_eq!(first, run_on(&other));
+}
+
+/// After an error an FMI 3.0 instance is Terminated, where fmi3GetFMUState and fmi3SetFMUState
+/// are allowed: a state saved there is restored, whether the error came before initialization
+/// (no simulation ran) or after a reset and a parameter change (the simulation of the earlier
+/// run is stale). Found by tests/fmi_fuzz.rs.
+#[test]
+fn a_state_saved_in_terminated_after_an_error_is_restored() {
+    let unknown = 1_000_000;
+    let before_initialization = Fmu3::new(false);
+    let after_reset = Fmu3::new(true);
+    after_reset.initialize();
+    unsafe {
+        assert_eq!(fmi3Terminate(after_reset.instance), fmi3OK);
+        assert_eq!(fmi3Reset(after_reset.instance), fmi3OK);
+        assert_eq!(
+            fmi3SetBoolean(after_reset.instance, &vr("cushion"), 1, &true, 1),
+            fmi3OK
+        );
+    }
+    for fmu in [&before_initialization, &after_reset] {
+        assert_eq!(fmu.set(unknown, 0.0), fmi3Error);
+        let mut state: fmi3FMUState = std::ptr::null_mut();
+        unsafe {
+            assert_eq!(fmi3GetFMUState(fmu.instance, &mut state), fmi3OK);
+            fmu.clear_messages();
+            assert_eq!(
+                fmi3SetFMUState(fmu.instance, state),
+                fmi3OK,
+                "{:?}",
+                fmu.errors()
+            );
+            assert_eq!(fmi3FreeFMUState(fmu.instance, &mut state), fmi3OK);
+            // Still Terminated: a reset starts a run again.
+            assert_eq!(fmi3Reset(fmu.instance), fmi3OK);
+        }
+        fmu.initialize();
+    }
+}
+
+/// A refusal names the states of FMI 3.0 (one Step Mode, no Error state), not FMI 2.0's.
+#[test]
+fn refusals_name_fmi3_states() {
+    let fmu = Fmu3::new(false);
+    fmu.initialize();
+    assert_eq!(fmu.enter_init(0.0, None), fmi3Error);
+    let errors = fmu.errors();
+    assert_eq!(
+        errors,
+        ["fmi3EnterInitializationMode: not allowed in state StepMode (allowed in [Instantiated])"]
+    );
+    fmu.clear_messages();
+    let mut n = 0;
+    assert_eq!(
+        unsafe { fmi3GetNumberOfContinuousStates(fmu.instance, &mut n) },
+        fmi3Error
+    );
+    assert!(
+        fmu.errors()
+            .iter()
+            .all(|e| !e.contains("StepComplete") && !e.contains("Error")),
+        "{:?}",
+        fmu.errors()
+    );
 }

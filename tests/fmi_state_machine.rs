@@ -5,8 +5,9 @@
 //! Each cell brings a fresh instance to its state, makes the call with valid arguments and
 //! asserts the exact status: where the standard forbids the call, fmi2Error/fmi3Error with a
 //! logged message naming the function; where it allows it, the status the standard gives for
-//! this FMU (fmi2Discard for a status the FMU cannot give, FMI 2.0 section 4.2.3; an error for a
-//! type the FMU has no variable of, since no value reference of it is valid), and then the
+//! this FMU (fmi2Discard for a status the FMU cannot give, FMI 2.0 section 4.2.3; FMI 2.0: an
+//! error for a type the FMU has no variable of, since no value reference of it is valid; FMI
+//! 3.0 calls those with no value reference, which must succeed), and then the
 //! instance must be in the state the call leads to and carry on from there to a terminated run
 //! without an error. `cargo test --release --test fmi_state_machine -- --nocapture` prints the
 //! number of cells.
@@ -15,7 +16,6 @@ mod fmi_support;
 mod fmi_tables;
 
 use std::ffi::{CStr, CString, c_char};
-use std::sync::Mutex;
 
 use fmi_support::{Fmu, vr};
 use spine_ejection::fmi2::interface::{GUID, STATE_COUNT, Start, by_name};
@@ -465,74 +465,24 @@ mod v2 {
 
 mod v3 {
     use super::*;
+    use crate::fmi_support::fmi3::{Instantiation, Recorder, record};
     use crate::fmi_tables::fmi3::State::*;
     use crate::fmi_tables::fmi3::{F, State, TABLE, allowed, states};
     use spine_ejection::fmi3::*;
 
-    /// The types the FMU has variables of.
-    fn when_allowed(f: F) -> Expect {
-        use F::*;
-        match f {
-            GetFloat32 | GetInt8 | GetUInt8 | GetInt16 | GetUInt16 | GetInt32 | GetUInt32
-            | GetUInt64 | GetString | GetBinary | SetFloat32 | SetInt8 | SetUInt8 | SetInt16
-            | SetUInt16 | SetInt32 | SetUInt32 | SetUInt64 | SetString | SetBinary => {
-                Expect::Refused
-            }
-            _ => Expect::Ok,
-        }
+    /// Every allowed call succeeds: the getters and setters of the types the FMU has no
+    /// variables of are called with no value reference.
+    fn when_allowed(_: F) -> Expect {
+        Expect::Ok
     }
 
-    /// Messages received by the logger: (status, message).
-    type Log = Mutex<Vec<(fmi3Status, String)>>;
-
-    unsafe extern "C" fn record(
-        environment: fmi3InstanceEnvironment,
-        status: fmi3Status,
-        _category: fmi3String,
-        message: fmi3String,
-    ) {
-        let log = unsafe { &*(environment as *const Log) };
-        let text = unsafe { CStr::from_ptr(message) }
-            .to_string_lossy()
-            .into_owned();
-        log.lock().unwrap().push((status, text));
-    }
-
-    fn environment(log: &Log) -> fmi3InstanceEnvironment {
-        log as *const Log as fmi3InstanceEnvironment
-    }
-
-    unsafe fn instantiate(model_exchange: bool, log: &Log) -> fmi3Instance {
-        let name = c"table".as_ptr();
-        let token = CString::new(GUID).unwrap();
-        unsafe {
-            if model_exchange {
-                fmi3InstantiateModelExchange(
-                    name,
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    environment(log),
-                    Some(record),
-                )
-            } else {
-                fmi3InstantiateCoSimulation(
-                    name,
-                    token.as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    environment(log),
-                    Some(record),
-                    None,
-                )
-            }
-        }
+    unsafe fn instantiate(model_exchange: bool, recorder: &Recorder) -> fmi3Instance {
+        let args = Instantiation {
+            name: c"table",
+            model_exchange,
+            ..Instantiation::default()
+        };
+        fmi_support::fmi3::instantiate(&args, recorder)
     }
 
     /// A column of the table: a state, reached by ordinary calls or (Terminated) by an error.
@@ -559,7 +509,7 @@ mod v3 {
 
     struct Session {
         instance: fmi3Instance,
-        log: Box<Log>,
+        recorder: Box<Recorder>,
         model_exchange: bool,
         state: State,
         time: f64,
@@ -576,18 +526,14 @@ mod v3 {
 
     impl Session {
         fn errors(&self) -> Vec<String> {
-            let log = self.log.lock().unwrap();
-            log.iter()
-                .filter(|(s, _)| *s == fmi3Error)
-                .map(|(_, m)| m.clone())
-                .collect()
+            self.recorder.errors()
         }
     }
 
     fn reach(model_exchange: bool, column: Column) -> Session {
-        let log = Box::<Log>::default();
-        let i = unsafe { instantiate(model_exchange, &log) };
-        assert!(!i.is_null(), "{:?}", log.lock().unwrap());
+        let recorder = Box::<Recorder>::default();
+        let i = unsafe { instantiate(model_exchange, &recorder) };
+        assert!(!i.is_null(), "{:?}", recorder.messages.lock().unwrap());
         let state = column.state;
         let ok =
             |s: fmi3Status, what: &str| assert_eq!(s, fmi3OK, "{what} on the way to {column:?}");
@@ -634,10 +580,10 @@ mod v3 {
                 fmi3Error
             );
         }
-        log.lock().unwrap().clear();
+        recorder.messages.lock().unwrap().clear();
         Session {
             instance: i,
-            log,
+            recorder,
             model_exchange,
             state,
             time: 0.0,
@@ -661,22 +607,23 @@ mod v3 {
         let (mut d, mut n) = (f64::NAN, 0usize);
         let (mut flag, mut flag2, mut flag3, mut flag4) = (true, true, true, true);
         let status = |ok: bool| if ok { fmi3OK } else { fmi3Error };
+        // The types the FMU has no variables of: with no value reference, the one valid call.
         macro_rules! get_none {
             ($get:ident, $zero:expr) => {{
                 let mut v = [$zero];
-                $get(i, &input, 1, v.as_mut_ptr(), 1)
+                $get(i, &input, 0, v.as_mut_ptr(), 0)
             }};
         }
         macro_rules! set_none {
-            ($set:ident, $value:expr) => {{ $set(i, &input, 1, [$value].as_ptr(), 1) }};
+            ($set:ident, $value:expr) => {{ $set(i, &input, 0, [$value].as_ptr(), 0) }};
         }
         unsafe {
             match f {
                 F::GetVersion => status(is(fmi3GetVersion(), c"3.0")),
                 F::SetDebugLogging => fmi3SetDebugLogging(i, false, 0, std::ptr::null()),
                 F::InstantiateModelExchange | F::InstantiateCoSimulation => {
-                    let log = Log::default();
-                    let other = instantiate(f == F::InstantiateModelExchange, &log);
+                    let recorder = Recorder::default();
+                    let other = instantiate(f == F::InstantiateModelExchange, &recorder);
                     fmi3FreeInstance(other);
                     status(!other.is_null())
                 }
@@ -688,7 +635,7 @@ mod v3 {
                         std::ptr::null(),
                         false,
                         false,
-                        environment(&s.log),
+                        s.recorder.environment(),
                         Some(record),
                         None,
                         None,
@@ -737,11 +684,11 @@ mod v3 {
                 F::GetString => get_none!(fmi3GetString, std::ptr::null()),
                 F::GetBinary => {
                     let (mut size, mut v) = (0usize, std::ptr::null());
-                    fmi3GetBinary(i, &input, 1, &mut size, &mut v, 1)
+                    fmi3GetBinary(i, &input, 0, &mut size, &mut v, 0)
                 }
                 F::GetClock => {
                     let mut v = false;
-                    fmi3GetClock(i, &input, 1, &mut v)
+                    fmi3GetClock(i, &input, 0, &mut v)
                 }
                 F::SetFloat64 => {
                     let (vr, v) = if settable {
@@ -770,9 +717,9 @@ mod v3 {
                 F::SetString => set_none!(fmi3SetString, c"text".as_ptr()),
                 F::SetBinary => {
                     let byte = 0u8;
-                    fmi3SetBinary(i, &input, 1, &1, [&byte as *const u8].as_ptr(), 1)
+                    fmi3SetBinary(i, &input, 0, &1, [&byte as *const u8].as_ptr(), 0)
                 }
-                F::SetClock => fmi3SetClock(i, &input, 1, &true),
+                F::SetClock => fmi3SetClock(i, &input, 0, &true),
                 F::GetNumberOfVariableDependencies => {
                     fmi3GetNumberOfVariableDependencies(i, output, &mut n)
                 }
