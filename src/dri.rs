@@ -1,7 +1,10 @@
 //! Dynamic Response Index: the standard single-degree-of-freedom spinal injury measure,
 //! δ̈ + 2ζω_n δ̇ + ω_n² δ = a(t), DRI = ω_n² δ / g, driven by the seat acceleration.
 
+use multiversion::multiversion;
 use nalgebra::{DMatrix, DVector};
+
+use crate::lanes::LANES;
 
 use crate::lti::same_step;
 use crate::model::STANDARD_GRAVITY;
@@ -141,6 +144,18 @@ pub struct DriModel {
 }
 
 impl DriModel {
+    /// The response over `h`, kept for the next step of the same size.
+    fn response(&mut self, h: f64) -> Response {
+        match self.last_step {
+            Some((step, response)) if same_step(step, h) => response,
+            _ => {
+                let response = Response::at(h);
+                self.last_step = Some((h, response));
+                response
+            }
+        }
+    }
+
     /// Advances (δ, δ̇) by `h` with the seat acceleration linear from `a_start` to `a_end`, and
     /// returns the largest DRI reached during the step, ends included.
     ///
@@ -152,14 +167,7 @@ impl DriModel {
     pub fn advance(&mut self, state: &mut [f64; 2], h: f64, a_start: f64, a_end: f64) -> f64 {
         let start = *state;
         let slope = (a_end - a_start) / h;
-        let response = match self.last_step {
-            Some((step, response)) if same_step(step, h) => response,
-            _ => {
-                let response = Response::at(h);
-                self.last_step = Some((h, response));
-                response
-            }
-        };
+        let response = self.response(h);
         *state = response.apply(start, a_start, slope);
         let mut peak = dri_of(start[0]).max(dri_of(state[0]));
         let at = |tau: f64| Response::at(tau).apply(start, a_start, slope);
@@ -219,6 +227,74 @@ impl DriModel {
             k += 1.0;
         }
         peak
+    }
+}
+
+/// [`DriModel::advance`] of runs side by side over one step `h`, in the lanes marked `whole`
+/// (the others are left alone): the closed-form step of every lane in one pass, and the peak
+/// from the step's ends where `advance` takes it from them (δ̈ keeps its sign over less than
+/// half a period and δ̇ does not turn down). Each other lane goes through `advance` from its
+/// start, so every lane gets the bits `advance` gives it. `shared` keeps the response of the
+/// lanes' common steps.
+#[allow(clippy::too_many_arguments)]
+pub fn advance_lanes(
+    shared: &mut DriModel,
+    models: &mut [DriModel; LANES],
+    states: &mut [[f64; 2]; LANES],
+    h: f64,
+    a_start: &[f64; LANES],
+    a_end: &[f64; LANES],
+    whole: &[bool; LANES],
+    peaks: &mut [f64; LANES],
+) {
+    let response = shared.response(h);
+    let mut ends = [[0.0; 2]; LANES];
+    let mut from_ends = [false; LANES];
+    let mut end_peaks = [0.0; LANES];
+    step_lanes(
+        &response,
+        states,
+        h,
+        a_start,
+        a_end,
+        &mut ends,
+        &mut end_peaks,
+        &mut from_ends,
+    );
+    let short = h < std::f64::consts::PI / damped_omega();
+    for l in (0..LANES).filter(|&l| whole[l]) {
+        if short && from_ends[l] {
+            states[l] = ends[l];
+            peaks[l] = end_peaks[l];
+        } else {
+            peaks[l] = models[l].advance(&mut states[l], h, a_start[l], a_end[l]);
+        }
+    }
+}
+
+/// The lanes' closed-form steps, the peaks at their ends, and whether those are the step's.
+#[allow(clippy::too_many_arguments)]
+#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn step_lanes(
+    response: &Response,
+    starts: &[[f64; 2]; LANES],
+    h: f64,
+    a_start: &[f64; LANES],
+    a_end: &[f64; LANES],
+    ends: &mut [[f64; 2]; LANES],
+    peaks: &mut [f64; LANES],
+    from_ends: &mut [bool; LANES],
+) {
+    for l in 0..LANES {
+        let start = starts[l];
+        let slope = (a_end[l] - a_start[l]) / h;
+        let end = response.apply(start, a_start[l], slope);
+        ends[l] = end;
+        peaks[l] = dri_of(start[0]).max(dri_of(end[0]));
+        let turns_down = start[1] > 0.0 && end[1] < 0.0;
+        from_ends[l] = acceleration(start, a_start[l]).signum()
+            == acceleration(end, a_end[l]).signum()
+            && !turns_down;
     }
 }
 

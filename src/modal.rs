@@ -628,6 +628,12 @@ struct LanePoint {
 }
 
 impl ModalLanes {
+    /// Whether every lane's displacements and velocities are finite.
+    pub fn all_finite(&self) -> bool {
+        let point = &self.points[self.current];
+        all_lanes_finite(&point.x, &point.v)
+    }
+
     /// Displacements and velocities of every body in every lane, the pelvis included (0 on
     /// the rigid seat).
     pub(crate) fn bodies(&self) -> (&[Lanes; BODY_COUNT], &[Lanes; BODY_COUNT]) {
@@ -960,7 +966,9 @@ impl ModalIntegrator {
     /// lanes whose `pieces` are not empty: each of those through its pieces (which sum to `h`;
     /// inputs with the gravity offset, like `u_start`), as [`Self::advance`] would one after
     /// another. Then x and ẋ of every lane. On an error
-    /// (a failed discretisation, a non-finite result, coupled modes) `state` is unchanged.
+    /// (a failed discretisation, coupled modes) `state` is unchanged. Finiteness is left to
+    /// [`ModalLanes::all_finite`]: a non-finite value stays non-finite through every later step,
+    /// so a run checks once, at its end.
     pub fn advance_lanes(
         &mut self,
         state: &mut ModalLanes,
@@ -1023,11 +1031,6 @@ impl ModalIntegrator {
         }
         let LanePoint { q, qd, x, v } = next;
         combine_lanes(self.products, &self.columns, &q[..n], &qd[..n], x, v);
-        if !all_lanes_finite(x, v) {
-            return Err(Error::Numerical(
-                "the step would give a non-finite state".into(),
-            ));
-        }
         state.current = 1 - state.current;
         Ok(())
     }

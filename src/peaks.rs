@@ -8,7 +8,7 @@
 
 use multiversion::multiversion;
 
-use crate::dri::{DriModel, dri_of};
+use crate::dri::{self, DriModel, dri_of};
 use crate::lanes::{LANES, Lanes, Real, each_index};
 use crate::outputs::{OutputsOf, chain_outputs_lanes};
 use crate::parameter::Parameter;
@@ -119,6 +119,7 @@ fn runs_side_by_side(
     let mut samplings: [Sampling; LANES] =
         std::array::from_fn(|l| Sampling::new(&pulses[l.min(pulses.len() - 1)], step));
     let mut dri_models: [DriModel; LANES] = Default::default();
+    let mut whole_steps = DriModel::default();
     let mut dri = [start.dri; LANES];
     let mut dri_max = [start.dri_max; LANES];
     let mut pieces: [Vec<Piece>; LANES] = Default::default();
@@ -145,24 +146,26 @@ fn runs_side_by_side(
     track(&state, 0, &dri, &dri_max, &samplings);
     for k in 0..samples {
         let (mut u_start, mut u_end) = (Lanes::splat(0.0), Lanes::splat(0.0));
+        let (mut a_start, mut a_end) = ([0.0; LANES], [0.0; LANES]);
+        let mut whole = [false; LANES];
+        let mut step_peaks = [f64::NEG_INFINITY; LANES];
         for l in 0..LANES {
             samplings[l].pieces(k, &mut pieces[l]);
             split[l].clear();
             for piece in &pieces[l] {
                 Parameter::SeatAcceleration.check(piece.start)?;
                 Parameter::SeatAcceleration.check(piece.end)?;
-                let peak = dri_models[l].advance(&mut dri[l], piece.h, piece.start, piece.end);
-                if !(dri[l].iter().all(|d| d.is_finite()) && peak.is_finite()) {
-                    return Err(Error::Numerical(
-                        "the step would give a non-finite DRI state".into(),
-                    ));
-                }
-                dri_max[l] = dri_max[l].max(peak);
             }
-            if let [whole] = pieces[l][..] {
-                u_start.0[l] = whole.start + g;
-                u_end.0[l] = whole.end + g;
+            if let [only] = pieces[l][..] {
+                whole[l] = true;
+                (a_start[l], a_end[l]) = (only.start, only.end);
+                u_start.0[l] = only.start + g;
+                u_end.0[l] = only.end + g;
             } else {
+                for piece in &pieces[l] {
+                    let peak = dri_models[l].advance(&mut dri[l], piece.h, piece.start, piece.end);
+                    step_peaks[l] = step_peaks[l].max(peak);
+                }
                 split[l].extend(pieces[l].iter().map(|p| Piece {
                     h: p.h,
                     start: p.start + g,
@@ -170,8 +173,31 @@ fn runs_side_by_side(
                 }));
             }
         }
+        dri::advance_lanes(
+            &mut whole_steps,
+            &mut dri_models,
+            &mut dri,
+            step,
+            &a_start,
+            &a_end,
+            &whole,
+            &mut step_peaks,
+        );
+        for l in 0..LANES {
+            if !(dri[l].iter().all(|d| d.is_finite()) && step_peaks[l].is_finite()) {
+                return Err(Error::Numerical(
+                    "the step would give a non-finite DRI state".into(),
+                ));
+            }
+            dri_max[l] = dri_max[l].max(step_peaks[l]);
+        }
         modes.advance_lanes(&mut state, step, u_start, u_end, &split)?;
         track(&state, k + 1, &dri, &dri_max, &samplings);
+    }
+    if !state.all_finite() {
+        return Err(Error::Numerical(
+            "the step would give a non-finite state".into(),
+        ));
     }
     Ok((0..pulses.len())
         .map(|l| Peaks {
