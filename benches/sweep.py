@@ -4,7 +4,8 @@ with a plain numpy Newmark loop, all measured in this one invocation, and prints
 
     cargo build --release && python3 benches/sweep.py [--runs-baseline 20]
 
-Times are CPU times, so that other jobs on a shared machine disturb them little.
+Times are CPU times, so that other jobs on a shared machine disturb them little; every figure is
+the best of three timings, the baselines' as the CLI's.
 
 Two studies of 10,000 runs, 0.5 s at 1 ms each (the paper's ramp pulse):
 - pulse-only: a grid of 100 critical times x 100 tail heights, the paper's subject;
@@ -124,12 +125,19 @@ def newmark_run(subject: ref.Subject, height: float, critical_time: float):
     return peaks(model, x, v)
 
 
+REPEATS = 3
+
+
 def python_rate(run, cases) -> float:
-    """Runs per CPU second of a single-threaded Python loop."""
-    start = time.process_time()
-    for case in cases:
-        run(*case)
-    return len(cases) / (time.process_time() - start)
+    """Runs per CPU second of a single-threaded Python loop: the best of `REPEATS` timings, so
+    that the baselines are taken at their fastest."""
+    best = 0.0
+    for _ in range(REPEATS):
+        start = time.process_time()
+        for case in cases:
+            run(*case)
+        best = max(best, len(cases) / (time.process_time() - start))
+    return best
 
 
 def main() -> None:
@@ -160,7 +168,8 @@ def main() -> None:
                                    subject_cases),
                                   ("occupant Monte Carlo (model changes every run)",
                                    every_run_spec, subject_cases)]:
-            wall, per_core = cli_rates(spec, workdir)
+            timings = [cli_rates(spec, workdir) for _ in range(REPEATS)]
+            wall, per_core = max(t[0] for t in timings), max(t[1] for t in timings)
             lsim = python_rate(lsim_run, cases)
             newmark = python_rate(newmark_run, cases)
             rows.append((name, per_core, wall, lsim, newmark))

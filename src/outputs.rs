@@ -3,7 +3,7 @@
 use multiversion::multiversion;
 
 use crate::dri::dri_of;
-use crate::lanes::{Lanes, Real, each_index};
+use crate::lanes::{Real, each_index};
 use crate::model::{Cushion, SpineModel};
 use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, Subject};
 
@@ -290,20 +290,6 @@ fn chain_outputs(
     a: f64,
     g: f64,
     outputs: &mut Outputs,
-) {
-    chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
-}
-
-/// [`chain_outputs`] of runs side by side.
-#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-pub(crate) fn chain_outputs_lanes(
-    subject: &Subject,
-    cushion: Option<Cushion>,
-    position: &[Lanes; BODY_COUNT],
-    velocity: &[Lanes; BODY_COUNT],
-    a: Lanes,
-    g: f64,
-    outputs: &mut OutputsOf<Lanes>,
 ) {
     chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
 }

@@ -10,11 +10,13 @@ use multiversion::multiversion;
 
 use crate::dri::{self, DriModel, dri_of};
 use crate::lanes::{LANES, Lanes, Real, each_index};
-use crate::outputs::{OutputsOf, chain_outputs_lanes};
+use crate::modal::ModalLanes;
+use crate::outputs::{OutputsOf, chain_outputs_of};
+use crate::subject::{BODY_COUNT, Subject};
 use crate::parameter::Parameter;
 use crate::pulse::{Piece, Sampling};
 use crate::simulation::sample_count;
-use crate::{Error, Outputs, Pulse, Quantity, Simulation};
+use crate::{Cushion, Error, Outputs, Pulse, Quantity, Simulation};
 
 /// The largest and smallest sample of every output of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,8 +36,10 @@ impl Peaks {
     }
 }
 
-/// Fewer runs than this are not worth the lanes they would leave empty.
-const SIDE_BY_SIDE_FROM: usize = 3;
+/// Fewer runs than this are not worth the lanes they would leave empty: a run alone costs
+/// about as much as 1.8 lanes of a block (`python3 benches/sweep.py`), so from 5 runs a block
+/// of 8 lanes is the cheaper.
+const SIDE_BY_SIDE_FROM: usize = 5;
 
 /// The peaks of the outputs of `simulation`'s model under each of `pulses`, from the initial
 /// state, sampled every `step` to `stop_time` as [`Simulation::run`] samples them; each run
@@ -49,16 +53,15 @@ pub fn peaks_of_runs(
 ) -> Result<Vec<Peaks>, Error> {
     let samples = sample_count(stop_time, step)?;
     let mut all = Vec::with_capacity(pulses.len());
-    let side_by_side = pulses.len() >= SIDE_BY_SIDE_FROM
-        && simulation.model().options().cushion.is_none()
-        && simulation.model_and_modes().is_some();
-    if side_by_side {
-        for chunk in pulses.chunks(LANES) {
-            all.extend(runs_side_by_side(simulation, chunk, samples, step)?);
-        }
-    } else {
-        for pulse in pulses {
-            all.push(one_run(simulation, pulse, samples, step)?);
+    let uncoupled =
+        simulation.model().options().cushion.is_none() && simulation.model_and_modes().is_some();
+    for block in pulses.chunks(LANES) {
+        if uncoupled && block.len() >= SIDE_BY_SIDE_FROM {
+            all.extend(runs_side_by_side(simulation, block, samples, step)?);
+        } else {
+            for pulse in block {
+                all.push(one_run(simulation, pulse, samples, step)?);
+            }
         }
     }
     simulation.reset();
@@ -103,6 +106,11 @@ fn runs_side_by_side(
     samples: usize,
     step: f64,
 ) -> Result<Vec<Peaks>, Error> {
+    // The input's range, checked once for the whole run instead of at every step.
+    for pulse in pulses {
+        let peak = pulse.peak_magnitude();
+        Parameter::SeatAcceleration.check(peak)?;
+    }
     simulation.reset();
     let start = simulation.state().clone();
     let Some((model, modes)) = simulation.model_and_modes() else {
@@ -128,22 +136,20 @@ fn runs_side_by_side(
         OutputsOf::splat(Lanes::splat(f64::NEG_INFINITY)),
         OutputsOf::splat(Lanes::splat(f64::INFINITY)),
     );
-    let mut sample = OutputsOf::splat(Lanes::splat(0.0));
-    let mut track = |state: &crate::modal::ModalLanes,
-                     k: usize,
-                     dri: &[[f64; 2]; LANES],
-                     dri_max: &[f64; LANES],
-                     samplings: &[Sampling; LANES]| {
-        let a = Lanes(std::array::from_fn(|l| samplings[l].at(k)));
+    let mut track = |state: &ModalLanes, a: Lanes, dri: &[[f64; 2]; LANES], dri_max: &[f64; LANES]| {
         let (x, v) = state.bodies();
-        chain_outputs_lanes(subject, cushion, x, v, a, g, &mut sample);
-        for l in 0..LANES {
-            sample.dri.0[l] = dri_of(dri[l][0]);
-            sample.dri_max.0[l] = dri_max[l];
-        }
-        extend_lanes(&mut max, &mut min, &sample);
+        let dri = Lanes(std::array::from_fn(|l| dri_of(dri[l][0])));
+        let sample = Sample {
+            x,
+            v,
+            a,
+            dri,
+            dri_max: Lanes(*dri_max),
+        };
+        track_lanes(subject, cushion, g, &sample, &mut max, &mut min);
     };
-    track(&state, 0, &dri, &dri_max, &samplings);
+    let at_start = Lanes(std::array::from_fn(|l| samplings[l].at(0)));
+    track(&state, at_start, &dri, &dri_max);
     for k in 0..samples {
         let (mut u_start, mut u_end) = (Lanes::splat(0.0), Lanes::splat(0.0));
         let (mut a_start, mut a_end) = ([0.0; LANES], [0.0; LANES]);
@@ -152,10 +158,6 @@ fn runs_side_by_side(
         for l in 0..LANES {
             samplings[l].pieces(k, &mut pieces[l]);
             split[l].clear();
-            for piece in &pieces[l] {
-                Parameter::SeatAcceleration.check(piece.start)?;
-                Parameter::SeatAcceleration.check(piece.end)?;
-            }
             if let [only] = pieces[l][..] {
                 whole[l] = true;
                 (a_start[l], a_end[l]) = (only.start, only.end);
@@ -192,7 +194,9 @@ fn runs_side_by_side(
             dri_max[l] = dri_max[l].max(step_peaks[l]);
         }
         modes.advance_lanes(&mut state, step, u_start, u_end, &split)?;
-        track(&state, k + 1, &dri, &dri_max, &samplings);
+        // The seat acceleration at the sample: the end of each lane's last piece.
+        let at_sample = Lanes(std::array::from_fn(|l| pieces[l][pieces[l].len() - 1].end));
+        track(&state, at_sample, &dri, &dri_max);
     }
     if !state.all_finite() {
         return Err(Error::Numerical(
@@ -213,10 +217,31 @@ fn extend(max: &mut Outputs, min: &mut Outputs, y: &Outputs) {
     extend_of(max, min, y);
 }
 
-/// [`extend`] for runs side by side.
+/// The state of runs side by side at one sample, and what their outputs need besides.
+struct Sample<'a> {
+    x: &'a [Lanes; BODY_COUNT],
+    v: &'a [Lanes; BODY_COUNT],
+    a: Lanes,
+    dri: Lanes,
+    dri_max: Lanes,
+}
+
+/// Raises `max` and lowers `min` to the outputs of runs side by side at `sample`: the chain's
+/// outputs and the peaks in one pass, the outputs never leaving the kernel.
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn extend_lanes(max: &mut OutputsOf<Lanes>, min: &mut OutputsOf<Lanes>, y: &OutputsOf<Lanes>) {
-    extend_of(max, min, y);
+fn track_lanes(
+    subject: &Subject,
+    cushion: Option<Cushion>,
+    g: f64,
+    sample: &Sample,
+    max: &mut OutputsOf<Lanes>,
+    min: &mut OutputsOf<Lanes>,
+) {
+    let mut outputs = OutputsOf::splat(Lanes::splat(0.0));
+    chain_outputs_of(subject, cushion, sample.x, sample.v, sample.a, g, &mut outputs);
+    outputs.dri = sample.dri;
+    outputs.dri_max = sample.dri_max;
+    extend_of(max, min, &outputs);
 }
 
 /// [`extend`] of one run or several: fixed-length loops over the output arrays, a few vector

@@ -183,6 +183,15 @@ impl Pulse {
         }
     }
 
+    /// The largest |a(t)| (m/s²): the pulse is linear between its breakpoints, so it is the
+    /// largest of its limits there.
+    pub fn peak_magnitude(&self) -> f64 {
+        self.breakpoints()
+            .into_iter()
+            .flat_map(|t| [self.left_value(t), self.right_value(t)])
+            .fold(0.0_f64, |m, a| m.max(a.abs()))
+    }
+
     /// Time of the last non-zero part of the pulse.
     pub fn end_time(&self) -> f64 {
         match self {
@@ -244,6 +253,13 @@ impl<'a> Sampling<'a> {
         let bounds = &self.breakpoints;
         while self.next < bounds.len() && bounds[self.next] <= t0 {
             self.next += 1;
+        }
+        if bounds.get(self.next).is_none_or(|&b| b >= t1) {
+            pieces.push(Piece {
+                h: self.step,
+                ..self.piece(t0, t1)
+            });
+            return;
         }
         let mut t = t0;
         while self.next < bounds.len() && bounds[self.next] < t1 {

@@ -117,3 +117,15 @@ fn a_stop_time_between_samples_is_refused() {
         "{error}"
     );
 }
+
+/// A pulse beyond the input's range is refused, beside others or alone, naming the input.
+#[test]
+fn a_pulse_beyond_the_input_range_is_refused() {
+    let mut pulses = pulses();
+    pulses[3] = Pulse::table(vec![0.0, 0.1], vec![0.0, 6000.0]).unwrap();
+    for runs in [&pulses[..], &pulses[3..4]] {
+        let mut sim = simulation(None, 0.0, Solver::Exact);
+        let error = peaks_of_runs(&mut sim, runs, STOP, STEP).unwrap_err();
+        assert!(error.to_string().contains("seat_acceleration"), "{error}");
+    }
+}

@@ -14,7 +14,6 @@ use rayon::prelude::*;
 use toml::{Table, Value};
 
 use crate::ejection::Ejection;
-use crate::lanes::LANES;
 use crate::limits::{self, SEAT_ACCELERATION};
 use crate::newmark::NewmarkParameters;
 use crate::peaks::{Peaks, peaks_of_runs};
@@ -80,6 +79,10 @@ struct Prepared {
 }
 
 const PREPARED_PER_WORKER: usize = 8;
+
+/// Runs a worker takes at a time: enough for stretches of one model to fill the lanes, few
+/// enough to share the runs evenly between the workers and to stop soon after a cancel.
+pub const RUNS_PER_TASK: usize = 64;
 
 impl Prepared {
     fn get(&mut self, case: &Case) -> Result<&mut Simulation, Error> {
@@ -212,8 +215,9 @@ impl Study {
     /// in run order. Once `cancel` is set, runs not yet started are skipped and the completed
     /// ones returned. `done` is called after each run (for a progress bar).
     ///
-    /// The runs go to the workers in blocks of [`LANES`], so that consecutive runs of one model
-    /// are stepped side by side; a run's row does not depend on its block.
+    /// The runs go to the workers in tasks of [`RUNS_PER_TASK`]; in a task, each stretch of
+    /// consecutive runs of one model runs on one prepared simulation, [`crate::lanes::LANES`] side
+    /// by side. A run's row does not depend on its task or stretch.
     pub fn run_range(
         &self,
         runs: Range<usize>,
@@ -221,36 +225,35 @@ impl Study {
         done: &(dyn Fn() + Sync),
     ) -> Result<Vec<Vec<f64>>, Error> {
         let end = runs.end.min(self.run_count());
-        let blocks: Vec<Range<usize>> = (runs.start..end)
-            .step_by(LANES)
-            .map(|first| first..(first + LANES).min(end))
+        let tasks: Vec<Range<usize>> = (runs.start..end)
+            .step_by(RUNS_PER_TASK)
+            .map(|first| first..(first + RUNS_PER_TASK).min(end))
             .collect();
-        let rows: Vec<Option<Result<Vec<Vec<f64>>, Error>>> = blocks
+        let rows: Vec<Option<Result<Vec<Vec<f64>>, Error>>> = tasks
             .into_par_iter()
-            .map_init(Prepared::default, |prepared, block| {
+            .map_init(Prepared::default, |prepared, task| {
                 if cancel.load(Ordering::Relaxed) {
                     return None;
                 }
-                Some(self.run_block(block, prepared, done))
+                Some(self.run_task(task, prepared, done))
             })
             .collect();
         let mut all = Vec::with_capacity(end.saturating_sub(runs.start));
-        for block in rows.into_iter().flatten() {
-            all.extend(block?);
+        for task in rows.into_iter().flatten() {
+            all.extend(task?);
         }
         Ok(all)
     }
 
-    /// The rows of a block of runs: each stretch of consecutive runs with one model runs on one
-    /// prepared simulation.
-    fn run_block(
+    /// The rows of a task's runs.
+    fn run_task(
         &self,
-        block: Range<usize>,
+        task: Range<usize>,
         prepared: &mut Prepared,
         done: &(dyn Fn() + Sync),
     ) -> Result<Vec<Vec<f64>>, Error> {
-        let mut cases = Vec::with_capacity(block.len());
-        for run in block.clone() {
+        let mut cases = Vec::with_capacity(task.len());
+        for run in task.clone() {
             let levels = self.spec.levels_of_run(run)?;
             let case = self
                 .case(&levels)
@@ -410,11 +413,7 @@ impl Study {
             };
             Pulse::ramp(height, critical_time)?
         };
-        let peak = pulse
-            .breakpoints()
-            .into_iter()
-            .flat_map(|t| [pulse.left_value(t), pulse.right_value(t)])
-            .fold(0.0_f64, |m, a| m.max(a.abs()));
+        let peak = pulse.peak_magnitude();
         if peak > SEAT_ACCELERATION.max {
             return Err(Error::InvalidPulse(format!(
                 "the pulse factors give a peak seat acceleration of {peak:.1} m/s², beyond the \
