@@ -12,10 +12,10 @@ use crate::dri::{self, DriModel, dri_of};
 use crate::lanes::{LANES, Lanes, Real, each_index};
 use crate::modal::ModalLanes;
 use crate::outputs::{OutputsOf, chain_outputs_of};
-use crate::subject::{BODY_COUNT, Subject};
 use crate::parameter::Parameter;
 use crate::pulse::{Piece, Sampling};
 use crate::simulation::sample_count;
+use crate::subject::{BODY_COUNT, Subject};
 use crate::{Cushion, Error, Outputs, Pulse, Quantity, Simulation};
 
 /// The largest and smallest sample of every output of one run.
@@ -136,18 +136,19 @@ fn runs_side_by_side(
         OutputsOf::splat(Lanes::splat(f64::NEG_INFINITY)),
         OutputsOf::splat(Lanes::splat(f64::INFINITY)),
     );
-    let mut track = |state: &ModalLanes, a: Lanes, dri: &[[f64; 2]; LANES], dri_max: &[f64; LANES]| {
-        let (x, v) = state.bodies();
-        let dri = Lanes(std::array::from_fn(|l| dri_of(dri[l][0])));
-        let sample = Sample {
-            x,
-            v,
-            a,
-            dri,
-            dri_max: Lanes(*dri_max),
+    let mut track =
+        |state: &ModalLanes, a: Lanes, dri: &[[f64; 2]; LANES], dri_max: &[f64; LANES]| {
+            let (x, v) = state.bodies();
+            let dri = Lanes(std::array::from_fn(|l| dri_of(dri[l][0])));
+            let sample = Sample {
+                x,
+                v,
+                a,
+                dri,
+                dri_max: Lanes(*dri_max),
+            };
+            track_lanes(subject, cushion, g, &sample, &mut max, &mut min);
         };
-        track_lanes(subject, cushion, g, &sample, &mut max, &mut min);
-    };
     let at_start = Lanes(std::array::from_fn(|l| samplings[l].at(0)));
     track(&state, at_start, &dri, &dri_max);
     for k in 0..samples {
@@ -186,11 +187,6 @@ fn runs_side_by_side(
             &mut step_peaks,
         );
         for l in 0..LANES {
-            if !(dri[l].iter().all(|d| d.is_finite()) && step_peaks[l].is_finite()) {
-                return Err(Error::Numerical(
-                    "the step would give a non-finite DRI state".into(),
-                ));
-            }
             dri_max[l] = dri_max[l].max(step_peaks[l]);
         }
         modes.advance_lanes(&mut state, step, u_start, u_end, &split)?;
@@ -198,9 +194,17 @@ fn runs_side_by_side(
         let at_sample = Lanes(std::array::from_fn(|l| pieces[l][pieces[l].len() - 1].end));
         track(&state, at_sample, &dri, &dri_max);
     }
+    // A non-finite value stays non-finite through every later step (and a non-finite DRI peak
+    // comes from a non-finite DRI state): one check at the end catches what a check on every
+    // step would.
     if !state.all_finite() {
         return Err(Error::Numerical(
             "the step would give a non-finite state".into(),
+        ));
+    }
+    if !dri.iter().flatten().chain(&dri_max).all(|d| d.is_finite()) {
+        return Err(Error::Numerical(
+            "the step would give a non-finite DRI state".into(),
         ));
     }
     Ok((0..pulses.len())
@@ -238,7 +242,15 @@ fn track_lanes(
     min: &mut OutputsOf<Lanes>,
 ) {
     let mut outputs = OutputsOf::splat(Lanes::splat(0.0));
-    chain_outputs_of(subject, cushion, sample.x, sample.v, sample.a, g, &mut outputs);
+    chain_outputs_of(
+        subject,
+        cushion,
+        sample.x,
+        sample.v,
+        sample.a,
+        g,
+        &mut outputs,
+    );
     outputs.dri = sample.dri;
     outputs.dri_max = sample.dri_max;
     extend_of(max, min, &outputs);

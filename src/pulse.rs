@@ -246,10 +246,6 @@ impl<'a> Sampling<'a> {
     pub fn pieces(&mut self, k: usize, pieces: &mut Vec<Piece>) {
         pieces.clear();
         let (t0, t1) = (k as f64 * self.step, (k + 1) as f64 * self.step);
-        // Breakpoints closer than this to a sample are rounding hairs, not pulse features: a
-        // few ulps of t (which outgrow a fixed fraction of the step late in a long run) plus a
-        // small fraction of the step.
-        let hair = 8.0 * f64::EPSILON * t1.abs() + 1e-9 * self.step;
         let bounds = &self.breakpoints;
         while self.next < bounds.len() && bounds[self.next] <= t0 {
             self.next += 1;
@@ -261,6 +257,10 @@ impl<'a> Sampling<'a> {
             });
             return;
         }
+        // Breakpoints closer than this to a sample are rounding hairs, not pulse features: a
+        // few ulps of t (which outgrow a fixed fraction of the step late in a long run) plus a
+        // small fraction of the step.
+        let hair = 8.0 * f64::EPSILON * t1.abs() + 1e-9 * self.step;
         let mut t = t0;
         while self.next < bounds.len() && bounds[self.next] < t1 {
             let b = bounds[self.next];
