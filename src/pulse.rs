@@ -144,6 +144,7 @@ impl Pulse {
     }
 
     /// a(t⁻): the limit from the left (the value at the end of a step ending at t).
+    #[inline]
     pub fn left_value(&self, t: f64) -> f64 {
         match self {
             Pulse::Ramp { rate, duration } => {
@@ -164,6 +165,7 @@ impl Pulse {
     }
 
     /// a(t⁺): the limit from the right (the value at the start of a step starting at t).
+    #[inline]
     pub fn right_value(&self, t: f64) -> f64 {
         match self {
             Pulse::Ramp { rate, duration } => {
@@ -237,6 +239,7 @@ impl<'a> Sampling<'a> {
     }
 
     /// The seat acceleration at sample `k` (the left limit, as a step ending there sees it).
+    #[inline]
     pub fn at(&self, k: usize) -> f64 {
         self.pulse.left_value(k as f64 * self.step)
     }
@@ -277,6 +280,7 @@ impl<'a> Sampling<'a> {
         });
     }
 
+    #[inline]
     fn piece(&self, from: f64, to: f64) -> Piece {
         Piece {
             h: to - from,
