@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Times the packaged FMU through its C ABI (benches/fmu_harness.c, dlopen of the shipped binary)
 # against a dense 50x50 matrix-vector product measured in the same run, then one step of a plain
-# numpy Newmark loop of the same model, and how many times faster the FMU's steps are.
+# numpy Newmark loop of the same model (benches/support/numpy_newmark_step.py), and how many
+# times faster the FMU's steps are.
 #   bash benches/fmu_harness.sh            (packages the FMU first)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -20,34 +21,33 @@ outputs = [v.get("valueReference") for v in variables if v.get("causality") == "
 print(root.get("guid"), vr["seat_acceleration"], vr["solver"], *outputs)
 EOF
 )
-"$work/harness" "$work/fmu/binaries/linux64/SpineEjection.so" "${args[@]}" | tee "$work/fmu.txt"
-
-python3 - "$work/fmu.txt" <<'EOF'
-# A plain numpy Newmark step (average acceleration, dense matrices) of the same model.
-import sys, timeit
-import numpy as np
-sys.path.insert(0, "tests/python")
-from spine_reference import SpineModel
-model = SpineModel()
-M, c, k = model.M, model.C, model.K
-m = np.diag(M)
-n, h = len(m), 1e-3
-effective = np.linalg.inv(k + 2 / h * c + 4 / h**2 * M)
-x, v, a = np.zeros(n), np.zeros(n), np.zeros(n)
-def step(u=9.81):
-    global x, v, a
-    f = -m * u + M @ (4 / h**2 * x + 4 / h * v + a) + c @ (2 / h * x + v)
-    x1 = effective @ f
-    v1 = 2 / h * (x1 - x) - v
-    a = 4 / h**2 * (x1 - x) - 4 / h * v - a
-    x, v = x1, v1
-best = min(timeit.repeat(step, number=2000, repeat=7)) / 2000
-print(f"{'numpy Newmark step (dense, same model)':58s} {best * 1e9:10.1f}")
-# The FMU's communication steps (every output read) against it, both measured in this run.
-for line in open(sys.argv[1]):
-    what, _, figures = line.partition(": SetReal + DoStep + GetReal of every output")
-    if figures:
-        fmu = float(figures.split()[0]) * 1e-9
+# The machine's speed drifts between measurements: the FMU and numpy are timed in turn for three
+# rounds and each figure is its best over them, so that the ratio compares the two at the same
+# (best) speed of the machine.
+rounds=3
+for round in $(seq "$rounds"); do
+    "$work/harness" "$work/fmu/binaries/linux64/SpineEjection.so" "${args[@]}" > "$work/fmu.$round"
+    python3 benches/support/numpy_newmark_step.py > "$work/numpy.$round"
+done
+python3 - "$work" "$rounds" <<'EOF'
+import sys
+work, rounds = sys.argv[1], int(sys.argv[2])
+runs = [open(f"{work}/fmu.{r}").read().splitlines() for r in range(1, rounds + 1)]
+numpy = min(float(open(f"{work}/numpy.{r}").read()) for r in range(1, rounds + 1))
+best = {}
+for lines in runs:
+    for line in lines[1:-1]:
+        label, ns, _ = line.rsplit(None, 2)
+        best[label] = min(best.get(label, float("inf")), float(ns))
+product = next(iter(best.values()))
+print(f"{runs[0][0]}, best of {rounds} rounds")
+for label, ns in best.items():
+    print(f"{label:58s} {ns:10.1f} {ns / product:8.2f}")
+print(runs[0][-1])
+print(f"{'numpy Newmark step (dense, same model)':58s} {numpy:10.1f}")
+for label, ns in best.items():
+    what, found, _ = label.partition(": SetReal + DoStep + GetReal of every output")
+    if found:
         print(f"{'numpy Newmark step / FMU ' + what + ' step with every output':58s} "
-              f"{best / fmu:10.1f}x")
+              f"{numpy / ns:10.1f}x")
 EOF
