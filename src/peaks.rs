@@ -3,7 +3,7 @@
 //!
 //! Runs of one model on its uncoupled modes (the rigid seat) are stepped side by side,
 //! [`LANES`] at a time (see [`crate::lanes`]): each lane gives the bits its run gives alone,
-//! which [`one_run`] computes through [`Simulation::advance_continuing`]. Other models run one
+//! which a run alone computes through [`Simulation::advance_continuing`]. Other models run one
 //! after another.
 
 use multiversion::multiversion;
