@@ -16,7 +16,9 @@ fn simulation(cushion: Option<Cushion>, gravity: f64, solver: Solver) -> Simulat
 
 /// Eleven pulses (a full block of lanes and a part-filled one): ramps ending between samples
 /// and on one, a table whose samples fall between output samples (every step split), and a
-/// table sampled on the output grid.
+/// table sampled on the output grid. The ramps ending at 0.2001 s and 0.2219 s split their steps
+/// into pieces within 10⁻¹² of each other's, which share one discretisation whichever runs
+/// first.
 fn pulses() -> Vec<Pulse> {
     let mut pulses: Vec<Pulse> = [0.2374, 0.25, 0.16, 0.3333, 0.2001, 0.27, 0.18, 0.2219]
         .iter()

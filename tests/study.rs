@@ -240,9 +240,9 @@ fn results_do_not_depend_on_threads_or_partitions() {
     assert!(one.iter().enumerate().all(|(i, r)| r[run] == i as f64));
 }
 
-/// The peaks of a study's run are the extremes of the core's own simulated history (to the
-/// matrix exponential's rounding), with a
-/// cushion, gravity and a critical time that falls between output samples.
+/// The peaks of a study's run, column by column, are the extremes of the core's own simulated
+/// history, bit for bit, with a cushion, gravity and a critical time that falls between output
+/// samples.
 #[test]
 fn peaks_are_the_extremes_of_the_simulated_history() {
     let study = Study::new(
@@ -268,16 +268,9 @@ fn peaks_are_the_extremes_of_the_simulated_history() {
         let values = history.outputs.iter().map(|o| o.get(q));
         let max = values.clone().fold(f64::NEG_INFINITY, f64::max);
         let min = values.fold(f64::INFINITY, f64::min);
-        // The same steps up to the last bits of their lengths (the study's are exactly `step`,
-        // the history's differences of sample times), each its own matrix exponential.
-        let scale = max.abs().max(min.abs()).max(1e-300);
         for (end, expected) in [("max", max), ("min", min)] {
             let got = row[column(&study, &format!("{}.{end}", q.name()))];
-            assert!(
-                (got - expected).abs() <= 1e-9 * scale,
-                "{}.{end}: {got} vs {expected}",
-                q.name()
-            );
+            assert_eq!(got.to_bits(), expected.to_bits(), "{}.{end}", q.name());
         }
     }
     let injury = Injury::assess(
