@@ -1697,13 +1697,22 @@ fn flatten(outputs: &Outputs, flat: &mut [f64; OUTPUT_COUNT]) {
     ]);
 }
 
-/// Whether every value is finite: x·0 is 0 for a finite x and NaN otherwise, and-ed without a
-/// branch per value so that the loop vectorises, on the widest vectors this CPU has.
+/// Whether every value is finite: x·0 is 0 for a finite x and NaN otherwise, and a sum of
+/// zeros with one NaN is NaN. Eight sums side by side, so that the loop runs on the widest
+/// vectors this CPU has without a dependency from one value to the next.
 #[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
 fn all_finite(values: &[f64]) -> bool {
-    values
-        .iter()
-        .fold(true, |finite, v| finite & (v * 0.0 == 0.0))
+    let mut zeros = [0.0; 8];
+    let mut chunks = values.chunks_exact(8);
+    for chunk in &mut chunks {
+        for (z, v) in zeros.iter_mut().zip(chunk) {
+            *z += v * 0.0;
+        }
+    }
+    for (z, v) in zeros.iter_mut().zip(chunks.remainder()) {
+        *z += v * 0.0;
+    }
+    zeros == [0.0; 8]
 }
 
 /// Refuses to hand out a non-finite value under a status that would call it valid.
@@ -1731,4 +1740,32 @@ fn state_name(k: usize) -> &'static str {
     STATE_VECTOR
         .get(k)
         .map_or("?", |s| variable_name(s.value_reference))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    /// A NaN or an infinity anywhere, in the vectorised chunks or the remainder, is seen; zeros
+    /// of both signs and the largest values are finite.
+    #[test]
+    fn all_finite_sees_every_position() {
+        let finite: Vec<f64> = (0..81)
+            .map(|i| match i % 4 {
+                0 => -0.0,
+                1 => f64::MAX,
+                2 => -f64::MAX,
+                _ => f64::MIN_POSITIVE,
+            })
+            .collect();
+        assert!(all_finite(&finite));
+        assert!(all_finite(&[]));
+        for position in [0, 7, 8, 63, 64, 79, 80] {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values = finite.clone();
+                values[position] = bad;
+                assert!(!all_finite(&values), "{bad} at {position}");
+            }
+        }
+    }
 }
