@@ -317,26 +317,27 @@ pub(crate) fn chain_outputs_of<T: Real>(
     // and from above (the disc over it, none on the head): m ẍ = below − above − α m ẋ − m u,
     // the chain's K x + C ẋ in one pass.
     let zero = T::splat(0.0);
-    let mut below = [zero; BODY_COUNT];
-    below[..DISC_COUNT].copy_from_slice(disc_force);
-    let mut above = [zero; BODY_COUNT];
-    above[1..].copy_from_slice(disc_force);
-    if let Some(c) = cushion {
-        below[BODY_COUNT - 1] =
-            position[BODY_COUNT - 1] * -c.stiffness - velocity[BODY_COUNT - 1] * c.damping;
-    }
+    let masses = &subject.masses;
+    let damper = |i: usize| velocity[i] * (alpha * masses[i]);
+    let weight = |i: usize| T::splat(masses[i] * g);
     let body_force = &mut outputs.body_force;
-    let mut damper = [zero; BODY_COUNT];
-    each_index!(T, BODY_COUNT, |i| {
-        let m = subject.masses[i];
-        damper[i] = velocity[i] * (alpha * m);
-        body_force[i] = below[i] - above[i] - damper[i] - T::splat(m * g);
+    // The head: nothing above it (x − 0 is x, so no term is written for it).
+    body_force[0] = disc_force[0] - damper(0) - weight(0);
+    each_index!(T, DISC_COUNT - 1, |j| {
+        let i = j + 1;
+        body_force[i] = disc_force[i] - disc_force[j] - damper(i) - weight(i);
     });
+    let last = BODY_COUNT - 1;
+    let below = match cushion {
+        Some(c) => position[last] * -c.stiffness - velocity[last] * c.damping,
+        None => zero,
+    };
+    body_force[last] = below - disc_force[DISC_COUNT - 1] - damper(last) - weight(last);
     // The dampers' reactions on the seat frame, summed in four lanes (a short dependency chain
     // instead of one add after another).
     let mut lanes = [zero; 4];
     each_index!(T, BODY_COUNT, |i| {
-        lanes[i % 4] = lanes[i % 4] + damper[i];
+        lanes[i % 4] = lanes[i % 4] + damper(i);
     });
     let damper_reaction = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
     if cushion.is_none() {
