@@ -49,15 +49,17 @@ type Padded = [f64; PADDED];
 // The padded layout holds every body, the pelvis included.
 const _: () = assert!(PADDED >= BODY_COUNT);
 
-/// Whether every value of x and v is finite: x·0 is 0 for a finite x and NaN otherwise; the
-/// comparisons are and-ed without branches, so that the loop vectorises.
+/// Whether every value of x and v is finite: a non-finite one has every exponent bit set; the
+/// tests are or-ed as integers without branches, so that the loop vectorises.
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
 fn all_finite(x: &Padded, v: &Padded) -> bool {
-    let mut finite = true;
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let mut non_finite = 0u64;
     for i in 0..PADDED {
-        finite &= (x[i] * 0.0 == 0.0) & (v[i] * 0.0 == 0.0);
+        non_finite |= u64::from(x[i].to_bits() & EXPONENT == EXPONENT)
+            | u64::from(v[i].to_bits() & EXPONENT == EXPONENT);
     }
-    finite
+    non_finite == 0
 }
 
 /// Rows per pass of the portable product: 4 rows of x and of v keep their sums in SSE2's

@@ -1697,22 +1697,16 @@ fn flatten(outputs: &Outputs, flat: &mut [f64; OUTPUT_COUNT]) {
     ]);
 }
 
-/// Whether every value is finite: x·0 is 0 for a finite x and NaN otherwise, and a sum of
-/// zeros with one NaN is NaN. Eight sums side by side, so that the loop runs on the widest
-/// vectors this CPU has without a dependency from one value to the next.
+/// Whether every value is finite: a non-finite one has every exponent bit set. The tests are
+/// or-ed as integers (one cycle each, no dependency through a floating-point add), so that
+/// the loop vectorises on the widest vectors this CPU has.
 #[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
 fn all_finite(values: &[f64]) -> bool {
-    let mut zeros = [0.0; 8];
-    let mut chunks = values.chunks_exact(8);
-    for chunk in &mut chunks {
-        for (z, v) in zeros.iter_mut().zip(chunk) {
-            *z += v * 0.0;
-        }
-    }
-    for (z, v) in zeros.iter_mut().zip(chunks.remainder()) {
-        *z += v * 0.0;
-    }
-    zeros == [0.0; 8]
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let non_finite = values.iter().fold(0u64, |any, v| {
+        any | u64::from(v.to_bits() & EXPONENT == EXPONENT)
+    });
+    non_finite == 0
 }
 
 /// Refuses to hand out a non-finite value under a status that would call it valid.
