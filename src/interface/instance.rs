@@ -771,12 +771,25 @@ impl<S: LogSink> Instance<S> {
                 // The committed maximum over accepted steps, and the DRI now.
                 outputs.dri_max = outputs.dri_max.max(outputs.dri);
             }
+            // Checked once here, so a read of outputs need not check each value again; on the
+            // arrays as the outputs were written, not on their flat copy just stored (whose
+            // loads would wait for the copy's stores).
+            let finite = all_finite(&outputs.compression)
+                & all_finite(&outputs.disc_force)
+                & all_finite(&outputs.body_force)
+                & all_finite(&[
+                    outputs.seat_force,
+                    outputs.head_acceleration,
+                    outputs.dri,
+                    outputs.dri_max,
+                    outputs.cushion_compression,
+                ]);
             flatten(outputs, &mut self.flat_outputs);
-            // Checked once here, so a read of outputs need not check each value again.
-            let finite = require_finite(&self.flat_outputs, |k| {
-                OUTPUT_NAMES.get(k).map_or("an output", |n| n.as_str())
-            });
-            finite?;
+            if !finite {
+                require_finite(&self.flat_outputs, |k| {
+                    OUTPUT_NAMES.get(k).map_or("an output", |n| n.as_str())
+                })?;
+            }
             self.outputs_fresh = true;
         }
         Ok(&self.computed_outputs)
