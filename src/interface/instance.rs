@@ -1159,7 +1159,7 @@ impl<S: LogSink> Instance<S> {
         if let Some(k) = self
             .output_reads
             .iter()
-            .position(|r| !vrs.is_empty() && r.vrs == vrs)
+            .position(|r| !vrs.is_empty() && same_references(&r.vrs, vrs))
         {
             self.outputs()?;
             let read = &self.output_reads[k];
@@ -1693,6 +1693,13 @@ static REAL_SLOTS: LazyLock<Vec<RealSlot>> = LazyLock::new(|| {
         .collect()
 });
 
+/// Whether two lists of value references are equal: every pair compared, the differences or-ed
+/// without an early exit, so that the loop vectorises inline (an importer asks with the same
+/// list every step, so the lists are usually equal and read to the end anyway).
+fn same_references(a: &[u32], b: &[u32]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0
+}
+
 /// The outputs in [`Quantity::all`] order.
 fn flatten(outputs: &Outputs, flat: &mut [f64; OUTPUT_COUNT]) {
     let (compression, rest) = flat.split_at_mut(DISC_COUNT);
@@ -1751,7 +1758,18 @@ fn state_name(k: usize) -> &'static str {
 
 #[cfg(test)]
 mod tests {
-    use super::all_finite;
+    use super::{all_finite, same_references};
+
+    #[test]
+    fn same_references_compares_every_element_and_the_length() {
+        let list: Vec<u32> = (0..81).collect();
+        assert!(same_references(&list, &list.clone()));
+        let mut last = list.clone();
+        last[80] = 81;
+        assert!(!same_references(&list, &last));
+        assert!(!same_references(&list, &list[..80]));
+        assert!(same_references(&[], &[]));
+    }
 
     /// A NaN or an infinity anywhere, in the vectorised chunks or the remainder, is seen; zeros
     /// of both signs and the largest values are finite.
