@@ -319,14 +319,6 @@ impl Version for Fmu {
         unsafe { fmi2GetDirectionalDerivative(self.c, unknowns, n, known, 1, seed, results) }
     }
     fn with_freeing_logger(freeing: &Freeing) -> *mut c_void {
-        type Fixed = unsafe extern "C" fn(
-            fmi2ComponentEnvironment,
-            fmi2String,
-            fmi2Status,
-            fmi2String,
-            fmi2String,
-            *const c_char,
-        );
         unsafe extern "C" fn logger(
             env: fmi2ComponentEnvironment,
             _instance: fmi2String,
@@ -337,23 +329,9 @@ impl Version for Fmu {
         ) {
             unsafe { free_on_error(env, status) }
         }
-        // SAFETY: as in fmi_support::callbacks (one pointer argument after the format).
-        let logger = unsafe {
-            std::mem::transmute::<
-                Fixed,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger)
-        };
         let recorder = Recorder::default();
         let mut callbacks = callbacks(&recorder);
-        callbacks.logger = Some(logger);
+        callbacks.logger = Some(fmi_support::variadic(logger));
         callbacks.componentEnvironment = freeing as *const Freeing as *mut c_void;
         let guid = CString::new(GUID).unwrap();
         unsafe {

@@ -81,31 +81,36 @@ unsafe extern "C" fn record(
     recorder.messages.lock().unwrap().push(message);
 }
 
+/// A logger that reads one pointer argument after the format, as FMI 2.0's variadic logger
+/// type (the FMU passes exactly one, a `%s` string).
+pub type FixedLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+/// `logger` as the variadic callback type the FMU is given.
+pub fn variadic(
+    logger: FixedLogger,
+) -> unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+) {
+    // SAFETY: see `record`: the FMU calls its logger with exactly one pointer argument after
+    // the format, which a fixed signature with that argument reads correctly on this ABI.
+    unsafe { std::mem::transmute(logger) }
+}
+
 pub fn callbacks(recorder: &Recorder) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    );
-    // SAFETY: see `record`.
-    let logger = unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(record)
-    };
     fmi2CallbackFunctions {
-        logger: Some(logger),
+        logger: Some(variadic(record)),
         allocateMemory: Some(allocate),
         freeMemory: Some(release),
         stepFinished: None,
