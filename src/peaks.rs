@@ -75,24 +75,15 @@ fn one_run(
     samples: usize,
     step: f64,
 ) -> Result<Peaks, Error> {
-    simulation.reset();
-    let mut sampling = Sampling::new(pulse, step);
     let (mut max, mut min) = (
         Outputs::splat(f64::NEG_INFINITY),
         Outputs::splat(f64::INFINITY),
     );
     let mut sample = Outputs::zeros();
-    simulation.outputs_into(sampling.at(0), &mut sample);
-    extend(&mut max, &mut min, &sample);
-    let mut pieces = Vec::new();
-    for k in 0..samples {
-        sampling.pieces(k, &mut pieces);
-        for piece in &pieces {
-            simulation.advance_continuing(piece.h, piece.start, piece.end)?;
-        }
-        simulation.outputs_into(sampling.at(k + 1), &mut sample);
+    simulation.each_sample(pulse, samples, step, |sim, _, a| {
+        sim.outputs_into(a, &mut sample);
         extend(&mut max, &mut min, &sample);
-    }
+    })?;
     Ok(Peaks { max, min })
 }
 

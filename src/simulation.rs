@@ -442,14 +442,12 @@ impl Simulation {
     /// discretisations it has cached, so that repeated runs of one model compute them once.
     pub fn run(&mut self, pulse: &Pulse, stop_time: f64, step: f64) -> Result<History, Error> {
         let samples = sample_count(stop_time, step)?;
-        self.reset();
         let mut history = History {
             time: Vec::with_capacity(samples + 1),
             seat_acceleration: Vec::with_capacity(samples + 1),
             outputs: Vec::with_capacity(samples + 1),
         };
-        let mut sampling = Sampling::new(pulse, step);
-        let mut record = |sim: &Simulation, k: usize, a: f64| {
+        self.each_sample(pulse, samples, step, |sim, k, a| {
             history.time.push(k as f64 * step);
             history.seat_acceleration.push(a);
             // Evaluated in place: 81 values are not copied twice more.
@@ -457,16 +455,31 @@ impl Simulation {
             if let Some(outputs) = history.outputs.last_mut() {
                 sim.outputs_into(a, outputs);
             }
-        };
-        record(self, 0, sampling.at(0));
+        })?;
+        Ok(history)
+    }
+
+    /// From the initial state ([`Self::reset`] first), `visit(self, k, a)` at each of the
+    /// `samples` + 1 samples k of `pulse` every `step`, a the seat acceleration there: the
+    /// stepping of [`Self::run`], whatever is kept of each sample.
+    pub(crate) fn each_sample(
+        &mut self,
+        pulse: &Pulse,
+        samples: usize,
+        step: f64,
+        mut visit: impl FnMut(&Simulation, usize, f64),
+    ) -> Result<(), Error> {
+        self.reset();
+        let mut sampling = Sampling::new(pulse, step);
+        visit(self, 0, sampling.at(0));
         let mut pieces = Vec::new();
         for k in 0..samples {
             sampling.pieces(k, &mut pieces);
             for piece in &pieces {
                 self.advance_continuing(piece.h, piece.start, piece.end)?;
             }
-            record(self, k + 1, sampling.at(k + 1));
+            visit(self, k + 1, sampling.at(k + 1));
         }
-        Ok(history)
+        Ok(())
     }
 }
