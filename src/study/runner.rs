@@ -85,17 +85,17 @@ const PREPARED_PER_WORKER: usize = 8;
 pub const RUNS_PER_TASK: usize = 64;
 
 impl Prepared {
-    fn get(&mut self, case: &Case) -> Result<&mut Simulation, Error> {
-        let key = model_key(case);
-        if !self.simulations.contains_key(&key) {
+    /// The simulation of `case`, whose [`model_key`] is `key`.
+    fn get(&mut self, key: &[u64], case: &Case) -> Result<&mut Simulation, Error> {
+        if !self.simulations.contains_key(key) {
             if self.simulations.len() >= PREPARED_PER_WORKER {
                 self.simulations.clear();
             }
             let model = SpineModel::new(case.subject.clone(), case.options)?;
             let simulation = Simulation::new(model, case.solver)?;
-            self.simulations.insert(key.clone(), simulation);
+            self.simulations.insert(key.to_vec(), simulation);
         }
-        let simulation = self.simulations.get_mut(&key).expect("inserted above");
+        let simulation = self.simulations.get_mut(key).expect("inserted above");
         simulation.reset();
         Ok(simulation)
     }
@@ -262,7 +262,8 @@ impl Study {
         }
         let mut rows = Vec::with_capacity(cases.len());
         for stretch in cases.chunk_by(|a, b| a.2 == b.2) {
-            let simulation = prepared.get(&stretch[0].3)?;
+            let (_, _, key, case) = &stretch[0];
+            let simulation = prepared.get(key, case)?;
             let pulses: Vec<Pulse> = stretch.iter().map(|c| c.3.pulse.clone()).collect();
             let peaks = peaks_of_runs(simulation, &pulses, self.spec.stop_time, self.spec.step)?;
             for ((run, levels, ..), peaks) in stretch.iter().zip(&peaks) {
