@@ -5,6 +5,19 @@
 //! and `max`. Inside these ranges the solvers are verified to stay accurate; outside they are
 //! refused.
 
+/// Whether every value is finite: a non-finite one has every exponent bit set. The tests are
+/// or-ed as integers (one cycle each, no dependency through a floating-point add), so that the
+/// loop vectorises on the widest vectors this CPU has. The one finiteness check of the step's
+/// states and of the outputs handed out.
+#[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
+pub fn all_finite(values: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let non_finite = values.iter().fold(0u64, |any, v| {
+        any | u64::from(v.to_bits() & EXPONENT == EXPONENT)
+    });
+    non_finite == 0
+}
+
 /// A closed interval `[min, max]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Range {
@@ -99,3 +112,31 @@ pub const NEWMARK_BETA: Range = Range {
 /// Most Newmark sub-steps one call may take: 10⁶ steps cost well under a second, so a
 /// communication step longer than `NEWMARK_MAX_SUBSTEPS · newmark.step` is refused.
 pub const NEWMARK_MAX_SUBSTEPS: f64 = 1.0e6;
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    /// A NaN or an infinity anywhere, in the vectorised chunks or the remainder, is seen; zeros
+    /// of both signs and the largest values are finite.
+    #[test]
+    fn all_finite_sees_every_position() {
+        let finite: Vec<f64> = (0..81)
+            .map(|i| match i % 4 {
+                0 => -0.0,
+                1 => f64::MAX,
+                2 => -f64::MAX,
+                _ => f64::MIN_POSITIVE,
+            })
+            .collect();
+        assert!(all_finite(&finite));
+        assert!(all_finite(&[]));
+        for position in [0, 7, 8, 63, 64, 79, 80] {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values = finite.clone();
+                values[position] = bad;
+                assert!(!all_finite(&values), "{bad} at {position}");
+            }
+        }
+    }
+}

@@ -32,6 +32,7 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
 use crate::lanes::{LANES, Lanes, Real, each_index};
+use crate::limits::all_finite;
 use crate::lti::{Discretization, Invariants, SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::SpineModel;
 use crate::newmark::{Constants, NewmarkParameters, substep_count};
@@ -48,19 +49,6 @@ type Padded = [f64; PADDED];
 
 // The padded layout holds every body, the pelvis included.
 const _: () = assert!(PADDED >= BODY_COUNT);
-
-/// Whether every value of x and v is finite: a non-finite one has every exponent bit set; the
-/// tests are or-ed as integers without branches, so that the loop vectorises.
-#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn all_finite(x: &Padded, v: &Padded) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let mut non_finite = 0u64;
-    for i in 0..PADDED {
-        non_finite |= u64::from(x[i].to_bits() & EXPONENT == EXPONENT)
-            | u64::from(v[i].to_bits() & EXPONENT == EXPONENT);
-    }
-    non_finite == 0
-}
 
 /// Rows per pass of the portable product: 4 rows of x and of v keep their sums in SSE2's
 /// registers.
@@ -207,17 +195,6 @@ fn step_mode_lanes(
     next_qd: &mut PaddedLanes,
 ) {
     update_modes(step, q, qd, u_start, u_end, next_q, next_qd);
-}
-
-/// [`all_finite`] for runs side by side: x·0 is 0 for a finite x and NaN otherwise, and a sum
-/// of zeros with one NaN is NaN.
-#[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn all_lanes_finite(x: &PaddedLanes, v: &PaddedLanes) -> bool {
-    let mut zeros = Lanes::splat(0.0);
-    each_index!(Lanes, PADDED, |i| {
-        zeros = zeros + x[i] * 0.0 + v[i] * 0.0;
-    });
-    zeros == Lanes::splat(0.0)
 }
 
 /// The 2×2 step of every mode for one step size, as separate padded arrays so the update
@@ -633,7 +610,11 @@ impl ModalLanes {
     /// Whether every lane's displacements and velocities are finite.
     pub fn all_finite(&self) -> bool {
         let point = &self.points[self.current];
-        all_lanes_finite(&point.x, &point.v)
+        point
+            .x
+            .iter()
+            .chain(&point.v)
+            .all(|lanes| all_finite(&lanes.0))
     }
 
     /// Displacements and velocities of every body in every lane, the pelvis included (0 on
@@ -932,7 +913,7 @@ impl ModalIntegrator {
         combine(self.products, &self.columns, &q[..n], &qd[..n], x, v);
         // x and ẋ suffice: every row of each (the padded ones too) sums a product with every
         // mode, so a non-finite q or q̇ reaches all of them (∞·0 is NaN).
-        if !all_finite(x, v) {
+        if !(all_finite(x) && all_finite(v)) {
             return Err(Error::Numerical(
                 "the step would give a non-finite state".into(),
             ));

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::sync::LazyLock;
 
 use crate::dri::{dri_derivative, hermite_peak};
-use crate::limits::{Range, SEAT_ACCELERATION};
+use crate::limits::{Range, SEAT_ACCELERATION, all_finite};
 use crate::model::{Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
 use crate::outputs::{Outputs, Quantity};
@@ -1717,18 +1717,6 @@ fn flatten(outputs: &Outputs, flat: &mut [f64; OUTPUT_COUNT]) {
     ]);
 }
 
-/// Whether every value is finite: a non-finite one has every exponent bit set. The tests are
-/// or-ed as integers (one cycle each, no dependency through a floating-point add), so that
-/// the loop vectorises on the widest vectors this CPU has.
-#[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn all_finite(values: &[f64]) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let non_finite = values.iter().fold(0u64, |any, v| {
-        any | u64::from(v.to_bits() & EXPONENT == EXPONENT)
-    });
-    non_finite == 0
-}
-
 /// Refuses to hand out a non-finite value under a status that would call it valid.
 fn require_finite(values: &[f64], name: impl Fn(usize) -> &'static str) -> Result<(), String> {
     // The culprit is sought on error only.
@@ -1758,7 +1746,7 @@ fn state_name(k: usize) -> &'static str {
 
 #[cfg(test)]
 mod tests {
-    use super::{all_finite, same_references};
+    use super::same_references;
 
     #[test]
     fn same_references_compares_every_element_and_the_length() {
@@ -1769,28 +1757,5 @@ mod tests {
         assert!(!same_references(&list, &last));
         assert!(!same_references(&list, &list[..80]));
         assert!(same_references(&[], &[]));
-    }
-
-    /// A NaN or an infinity anywhere, in the vectorised chunks or the remainder, is seen; zeros
-    /// of both signs and the largest values are finite.
-    #[test]
-    fn all_finite_sees_every_position() {
-        let finite: Vec<f64> = (0..81)
-            .map(|i| match i % 4 {
-                0 => -0.0,
-                1 => f64::MAX,
-                2 => -f64::MAX,
-                _ => f64::MIN_POSITIVE,
-            })
-            .collect();
-        assert!(all_finite(&finite));
-        assert!(all_finite(&[]));
-        for position in [0, 7, 8, 63, 64, 79, 80] {
-            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                let mut values = finite.clone();
-                values[position] = bad;
-                assert!(!all_finite(&values), "{bad} at {position}");
-            }
-        }
     }
 }
