@@ -5,17 +5,28 @@
 //! and `max`. Inside these ranges the solvers are verified to stay accurate; outside they are
 //! refused.
 
-/// Whether every value is finite: a non-finite one has every exponent bit set. The tests are
-/// or-ed as integers (one cycle each, no dependency through a floating-point add), so that the
-/// loop vectorises on the widest vectors this CPU has. The one finiteness check of the step's
+/// Whether every value is finite: a non-finite one has every exponent bit set, so its exponent
+/// field plus one carries into the sign bit. The sums are or-ed as integers (adds, ands and ors,
+/// which every x86-64 vectorises, and no dependency through a floating-point add), in chunks of
+/// four so that even short arrays run in vectors; inlined, so that each caller's loop is fixed
+/// in length and compiled for its own CPU features. The one finiteness check of the step's
 /// states and of the outputs handed out.
-#[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
+#[inline(always)]
 pub fn all_finite(values: &[f64]) -> bool {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let non_finite = values.iter().fold(0u64, |any, v| {
-        any | u64::from(v.to_bits() & EXPONENT == EXPONENT)
-    });
-    non_finite == 0
+    const EXPONENT_ONE: u64 = 1 << 52;
+    let carry = |v: &f64| (v.to_bits() & EXPONENT) + EXPONENT_ONE;
+    let (chunks, rest) = values.as_chunks::<4>();
+    let mut any = [0u64; 4];
+    for chunk in chunks {
+        for (any, v) in any.iter_mut().zip(chunk) {
+            *any |= carry(v);
+        }
+    }
+    let any = rest
+        .iter()
+        .fold(any[0] | any[1] | any[2] | any[3], |any, v| any | carry(v));
+    any >> 63 == 0
 }
 
 /// A closed interval `[min, max]`.

@@ -129,6 +129,13 @@ fn combine(
     }
 }
 
+/// Whether every x and ẋ is finite, on the widest vectors of this CPU (the arrays' fixed length
+/// unrolls the check).
+#[multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn point_finite(x: &Padded, v: &Padded) -> bool {
+    all_finite(x) & all_finite(v)
+}
+
 /// A padded vector of [`LANES`] runs side by side.
 type PaddedLanes = [Lanes; PADDED];
 
@@ -913,7 +920,7 @@ impl ModalIntegrator {
         combine(self.products, &self.columns, &q[..n], &qd[..n], x, v);
         // x and ẋ suffice: every row of each (the padded ones too) sums a product with every
         // mode, so a non-finite q or q̇ reaches all of them (∞·0 is NaN).
-        if !(all_finite(x) && all_finite(v)) {
+        if !point_finite(x, v) {
             return Err(Error::Numerical(
                 "the step would give a non-finite state".into(),
             ));

@@ -4,6 +4,7 @@ use multiversion::multiversion;
 
 use crate::dri::dri_of;
 use crate::lanes::{Real, each_index};
+use crate::limits::all_finite;
 use crate::model::{Cushion, SpineModel};
 use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, Subject};
 
@@ -147,6 +148,137 @@ impl<T: Copy> OutputsOf<T> {
     }
 }
 
+/// How many outputs there are, `cushion.compression` included: the length of their flat array.
+pub const OUTPUT_COUNT: usize = 2 * DISC_COUNT + BODY_COUNT + 5;
+
+/// Where the outputs of one instant are written: the fields of an [`OutputsOf`]
+/// ([`OutputsOf::slots`]), or the parts of one flat array in [`Quantity::all`] order
+/// ([`OutputSlots::flat`]), which then needs no copy.
+#[derive(Debug)]
+pub struct OutputSlots<'a, T> {
+    /// Disc compressions.
+    pub compression: &'a mut [T; DISC_COUNT],
+    /// Axial disc forces.
+    pub disc_force: &'a mut [T; DISC_COUNT],
+    /// Net body forces.
+    pub body_force: &'a mut [T; BODY_COUNT],
+    /// Force of the seat on the occupant.
+    pub seat_force: &'a mut T,
+    /// Absolute head acceleration.
+    pub head_acceleration: &'a mut T,
+    /// Dynamic Response Index.
+    pub dri: &'a mut T,
+    /// Running maximum of the DRI.
+    pub dri_max: &'a mut T,
+    /// Cushion compression.
+    pub cushion_compression: &'a mut T,
+}
+
+impl<T> OutputsOf<T> {
+    /// The fields, to write.
+    pub fn slots(&mut self) -> OutputSlots<'_, T> {
+        OutputSlots {
+            compression: &mut self.compression,
+            disc_force: &mut self.disc_force,
+            body_force: &mut self.body_force,
+            seat_force: &mut self.seat_force,
+            head_acceleration: &mut self.head_acceleration,
+            dri: &mut self.dri,
+            dri_max: &mut self.dri_max,
+            cushion_compression: &mut self.cushion_compression,
+        }
+    }
+}
+
+impl<'a, T> OutputSlots<'a, T> {
+    /// The parts of `values`, the outputs in [`Quantity::all`] order (`cushion.compression`
+    /// last), at [`Quantity::flat_index`].
+    pub fn flat(values: &'a mut [T; OUTPUT_COUNT]) -> Self {
+        let Some((compression, rest)) = values.split_first_chunk_mut() else {
+            unreachable!("the flat array holds every output")
+        };
+        let Some((disc_force, rest)) = rest.split_first_chunk_mut() else {
+            unreachable!("the flat array holds every output")
+        };
+        let Some((body_force, rest)) = rest.split_first_chunk_mut() else {
+            unreachable!("the flat array holds every output")
+        };
+        let [
+            seat_force,
+            head_acceleration,
+            dri,
+            dri_max,
+            cushion_compression,
+        ] = rest
+        else {
+            unreachable!("the flat array holds every output")
+        };
+        Self {
+            compression,
+            disc_force,
+            body_force,
+            seat_force,
+            head_acceleration,
+            dri,
+            dri_max,
+            cushion_compression,
+        }
+    }
+}
+
+impl OutputSlots<'_, f64> {
+    /// Whether every output is finite. Part by part, each from its own start: in a flat array
+    /// the vectors read then line up with those the parts were just stored with (a load that
+    /// spans two stores waits for both).
+    pub fn all_finite(&self) -> bool {
+        slots_finite(self)
+    }
+
+    /// [`Outputs::evaluate`] in place, from the displacements and velocities of every body
+    /// (the pelvis 0 when it is strapped to the seat): fixed lengths, so that every loop
+    /// vectorises without branches.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn fill(
+        &mut self,
+        model: &SpineModel,
+        position: &[f64; BODY_COUNT],
+        velocity: &[f64; BODY_COUNT],
+        a: f64,
+        g: f64,
+        dri_deflection: f64,
+        dri_max: f64,
+    ) {
+        chain_outputs(
+            model.subject(),
+            model.options().cushion,
+            position,
+            velocity,
+            a,
+            g,
+            self,
+        );
+        *self.dri = dri_of(dri_deflection);
+        *self.dri_max = dri_max;
+    }
+}
+
+impl Quantity {
+    /// Where the quantity is in the flat array of outputs: its place in
+    /// `Quantity::all(true)`.
+    pub fn flat_index(self) -> usize {
+        match self {
+            Quantity::Compression(j) => j,
+            Quantity::DiscForce(j) => DISC_COUNT + j,
+            Quantity::BodyForce(i) => 2 * DISC_COUNT + i,
+            Quantity::SeatForce => OUTPUT_COUNT - 5,
+            Quantity::HeadAcceleration => OUTPUT_COUNT - 4,
+            Quantity::Dri => OUTPUT_COUNT - 3,
+            Quantity::DriMax => OUTPUT_COUNT - 2,
+            Quantity::CushionCompression => OUTPUT_COUNT - 1,
+        }
+    }
+}
+
 impl Outputs {
     /// Outputs of `model` in state (x, ẋ) under seat acceleration `a`, with the DRI model's
     /// deflection and running maximum.
@@ -228,40 +360,15 @@ impl Outputs {
         position[..n].copy_from_slice(&x[..n]);
         velocity[..n].copy_from_slice(&v[..n]);
         let mut outputs = Outputs::zeros();
-        outputs.fill(model, &position, &velocity, a, g, dri_deflection, dri_max);
+        outputs
+            .slots()
+            .fill(model, &position, &velocity, a, g, dri_deflection, dri_max);
         outputs
     }
 
     /// All outputs 0.
     pub fn zeros() -> Outputs {
         OutputsOf::splat(0.0)
-    }
-
-    /// [`Outputs::evaluate`] in place, from the displacements and velocities of every body
-    /// (the pelvis 0 when it is strapped to the seat): fixed lengths, so that every loop
-    /// vectorises without branches.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn fill(
-        &mut self,
-        model: &SpineModel,
-        position: &[f64; BODY_COUNT],
-        velocity: &[f64; BODY_COUNT],
-        a: f64,
-        g: f64,
-        dri_deflection: f64,
-        dri_max: f64,
-    ) {
-        chain_outputs(
-            model.subject(),
-            model.options().cushion,
-            position,
-            velocity,
-            a,
-            g,
-            self,
-        );
-        self.dri = dri_of(dri_deflection);
-        self.dri_max = dri_max;
     }
 
     /// The value of one output quantity.
@@ -279,17 +386,33 @@ impl Outputs {
     }
 }
 
+/// [`OutputSlots::all_finite`] on the widest vectors of this CPU (the fixed lengths unroll the
+/// check).
+#[multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
+fn slots_finite<'a>(outputs: &OutputSlots<'a, f64>) -> bool {
+    all_finite(&*outputs.compression)
+        & all_finite(&*outputs.disc_force)
+        & all_finite(&*outputs.body_force)
+        & all_finite(&[
+            *outputs.seat_force,
+            *outputs.head_acceleration,
+            *outputs.dri,
+            *outputs.dri_max,
+            *outputs.cushion_compression,
+        ])
+}
+
 /// The chain's outputs at one state (all but the DRI's): disc compressions and forces, body
 /// forces, the seat force along its load path and the head's acceleration.
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn chain_outputs(
+fn chain_outputs<'a>(
     subject: &Subject,
     cushion: Option<Cushion>,
     position: &[f64; BODY_COUNT],
     velocity: &[f64; BODY_COUNT],
     a: f64,
     g: f64,
-    outputs: &mut Outputs,
+    outputs: &mut OutputSlots<'a, f64>,
 ) {
     chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
 }
@@ -304,10 +427,10 @@ pub(crate) fn chain_outputs_of<T: Real>(
     velocity: &[T; BODY_COUNT],
     a: T,
     g: f64,
-    outputs: &mut OutputsOf<T>,
+    outputs: &mut OutputSlots<'_, T>,
 ) {
     let (alpha, beta) = (subject.alpha, subject.beta);
-    let (compression, disc_force) = (&mut outputs.compression, &mut outputs.disc_force);
+    let (compression, disc_force) = (&mut *outputs.compression, &mut *outputs.disc_force);
     each_index!(T, DISC_COUNT, |j| {
         compression[j] = position[j + 1] - position[j];
         let rate = velocity[j + 1] - velocity[j];
@@ -320,7 +443,7 @@ pub(crate) fn chain_outputs_of<T: Real>(
     let masses = &subject.masses;
     let damper = |i: usize| velocity[i] * (alpha * masses[i]);
     let weight = |i: usize| T::splat(masses[i] * g);
-    let body_force = &mut outputs.body_force;
+    let body_force = &mut *outputs.body_force;
     // The head: nothing above it (x − 0 is x, so no term is written for it).
     body_force[0] = disc_force[0] - damper(0) - weight(0);
     each_index!(T, DISC_COUNT - 1, |j| {
@@ -355,9 +478,9 @@ pub(crate) fn chain_outputs_of<T: Real>(
             (disc_force[DISC_COUNT - 1] - damper_reaction + pelvis, zero)
         }
     };
-    outputs.seat_force = seat_force;
-    outputs.cushion_compression = cushion_compression;
-    outputs.head_acceleration = body_force[0] / subject.masses[0];
+    *outputs.seat_force = seat_force;
+    *outputs.cushion_compression = cushion_compression;
+    *outputs.head_acceleration = body_force[0] / subject.masses[0];
 }
 
 #[cfg(test)]
@@ -394,6 +517,20 @@ mod tests {
             .unwrap();
         }
         sim
+    }
+
+    /// The flat array is the outputs in [`Quantity::all`] order, each at its `flat_index`.
+    #[test]
+    fn flat_outputs_are_in_canonical_order() {
+        for (k, quantity) in Quantity::all(true).into_iter().enumerate() {
+            assert_eq!(quantity.flat_index(), k, "{}", quantity.name());
+        }
+        for model in models() {
+            let sim = mid_pulse(&model);
+            let mut flat = [f64::NAN; OUTPUT_COUNT];
+            sim.outputs_into(120.0, &mut OutputSlots::flat(&mut flat));
+            assert_eq!(flat.to_vec(), as_vec(&sim.outputs(120.0)));
+        }
     }
 
     #[test]

@@ -81,7 +81,7 @@ fn one_run(
     );
     let mut sample = Outputs::zeros();
     simulation.each_sample(pulse, samples, step, |sim, _, a| {
-        sim.outputs_into(a, &mut sample);
+        sim.outputs_into(a, &mut sample.slots());
         extend(&mut max, &mut min, &sample);
     })?;
     Ok(Peaks { max, min })
@@ -240,7 +240,7 @@ fn track_lanes(
         sample.v,
         sample.a,
         g,
-        &mut outputs,
+        &mut outputs.slots(),
     );
     outputs.dri = sample.dri;
     outputs.dri_max = sample.dri_max;

@@ -8,7 +8,7 @@ use crate::lti::ExactIntegrator;
 use crate::modal::{ModalIntegrator, ModalState};
 use crate::model::SpineModel;
 use crate::newmark::{NewmarkIntegrator, NewmarkParameters, substep_count};
-use crate::outputs::Outputs;
+use crate::outputs::{OutputSlots, Outputs};
 use crate::parameter::Parameter;
 use crate::pulse::{Pulse, Sampling};
 use crate::subject::BODY_COUNT;
@@ -371,13 +371,13 @@ impl Simulation {
     /// Outputs at the current state with seat acceleration `a` at this instant.
     pub fn outputs(&self, a: f64) -> Outputs {
         let mut outputs = Outputs::zeros();
-        self.outputs_into(a, &mut outputs);
+        self.outputs_into(a, &mut outputs.slots());
         outputs
     }
 
     /// [`Self::outputs`] written into `outputs`; after a modal step straight from the
     /// integrator's padded state, which is the committed one.
-    pub fn outputs_into(&self, a: f64, outputs: &mut Outputs) {
+    pub fn outputs_into(&self, a: f64, outputs: &mut OutputSlots<'_, f64>) {
         let g = self.model.options().gravity;
         let (deflection, dri_max) = (self.state.dri[0], self.state.dri_max);
         if let Integrator::Modal {
@@ -453,7 +453,7 @@ impl Simulation {
             // Evaluated in place: 81 values are not copied twice more.
             history.outputs.push(Outputs::zeros());
             if let Some(outputs) = history.outputs.last_mut() {
-                sim.outputs_into(a, outputs);
+                sim.outputs_into(a, &mut outputs.slots());
             }
         })?;
         Ok(history)

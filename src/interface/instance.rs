@@ -14,9 +14,9 @@ use crate::dri::{dri_derivative, hermite_peak};
 use crate::limits::{Range, SEAT_ACCELERATION, all_finite};
 use crate::model::{Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
-use crate::outputs::{Outputs, Quantity};
+use crate::outputs::{OUTPUT_COUNT, OutputSlots, Outputs, Quantity};
 use crate::simulation::{Simulation, Solver, State};
-use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
+use crate::subject::Subject;
 
 use super::description::{
     LOG_CATEGORIES, NUMBER_OF_EVENT_INDICATORS, SOLVER_EXACT, SOLVER_NEWMARK,
@@ -429,15 +429,13 @@ pub struct Instance<S> {
     last_successful_time: f64,
     /// The simulation and the parameters it was built from.
     simulation: Option<(Parameters, Simulation)>,
-    /// The outputs last computed, evaluated in place.
-    computed_outputs: Outputs,
-    /// Whether `computed_outputs` (and `flat_outputs`) are those of the present state and
-    /// input; every change of either clears it.
+    /// Whether `flat_outputs` are those of the present state and input; every change of either
+    /// clears it.
     outputs_fresh: bool,
     /// The continuous state vector as last read by fmi2GetReal (kept here, not on the stack,
     /// so a call that reads no state does not pay for it).
     vector: [f64; STATE_COUNT],
-    /// The outputs in the order of [`Quantity::all`], filled with `computed_outputs`.
+    /// The outputs last computed, in the order of [`Quantity::all`].
     flat_outputs: [f64; OUTPUT_COUNT],
     /// The two lists of output value references read most recently, with their indices into
     /// `flat_outputs`.
@@ -509,7 +507,6 @@ impl<S: LogSink> Instance<S> {
             stop_time: None,
             last_successful_time: 0.0,
             simulation: None,
-            computed_outputs: Outputs::zeros(),
             outputs_fresh: false,
             vector: [0.0; STATE_COUNT],
             flat_outputs: [0.0; OUTPUT_COUNT],
@@ -756,7 +753,7 @@ impl<S: LogSink> Instance<S> {
     /// input or a parameter changes.
     /// In initialization mode the parameters may still change, so the simulation is rebuilt
     /// (at rest) whenever they did; after it they are fixed and the simulation is the one run.
-    fn outputs(&mut self) -> Result<&Outputs, String> {
+    fn outputs(&mut self) -> Result<&[f64; OUTPUT_COUNT], String> {
         if !self.outputs_fresh {
             let input = self.input;
             let model_exchange = self.model_exchange();
@@ -764,35 +761,22 @@ impl<S: LogSink> Instance<S> {
             let Some((_, sim)) = &self.simulation else {
                 return Err("the simulation is not set up".into());
             };
-            // Evaluated in place, not copied twice more.
-            let outputs = &mut self.computed_outputs;
-            sim.outputs_into(input, outputs);
+            // Evaluated in place, in the order importers read them.
+            let mut outputs = OutputSlots::flat(&mut self.flat_outputs);
+            sim.outputs_into(input, &mut outputs);
             if model_exchange {
                 // The committed maximum over accepted steps, and the DRI now.
-                outputs.dri_max = outputs.dri_max.max(outputs.dri);
+                *outputs.dri_max = outputs.dri_max.max(*outputs.dri);
             }
-            // Checked once here, so a read of outputs need not check each value again; on the
-            // arrays as the outputs were written, not on their flat copy just stored (whose
-            // loads would wait for the copy's stores).
-            let finite = all_finite(&outputs.compression)
-                & all_finite(&outputs.disc_force)
-                & all_finite(&outputs.body_force)
-                & all_finite(&[
-                    outputs.seat_force,
-                    outputs.head_acceleration,
-                    outputs.dri,
-                    outputs.dri_max,
-                    outputs.cushion_compression,
-                ]);
-            flatten(outputs, &mut self.flat_outputs);
-            if !finite {
+            // Checked once here, so a read of outputs need not check each value again.
+            if !outputs.all_finite() {
                 require_finite(&self.flat_outputs, |k| {
                     OUTPUT_NAMES.get(k).map_or("an output", |n| n.as_str())
                 })?;
             }
             self.outputs_fresh = true;
         }
-        Ok(&self.computed_outputs)
+        Ok(&self.flat_outputs)
     }
 
     /// The continuous state vector now (the Pelvis states are 0 with the rigid seat).
@@ -1053,7 +1037,10 @@ impl<S: LogSink> Instance<S> {
         }
         let (dri, dri_max) = {
             let outputs = self.outputs()?;
-            (outputs.dri, outputs.dri_max)
+            (
+                outputs[Quantity::Dri.flat_index()],
+                outputs[Quantity::DriMax.flat_index()],
+            )
         };
         let sim = self.ensure_simulation()?;
         let model = sim.model();
@@ -1635,9 +1622,6 @@ impl<S: LogSink> Instance<S> {
     }
 }
 
-/// Number of outputs, cushion compression included.
-const OUTPUT_COUNT: usize = 2 * DISC_COUNT + BODY_COUNT + 5;
-
 /// A list of output value references an importer read, and where each one's value is.
 #[derive(Debug, Default)]
 struct OutputRead {
@@ -1673,15 +1657,11 @@ enum RealSlot {
 
 /// The slot of every value reference, from the variable table.
 static REAL_SLOTS: LazyLock<Vec<RealSlot>> = LazyLock::new(|| {
-    let outputs = Quantity::all(true);
     BY_VALUE_REFERENCE
         .iter()
         .map(|bound| match bound {
             Some(b) if b.variable.kind == Kind::Real => match b.binding {
-                Binding::Output(q) => outputs
-                    .iter()
-                    .position(|o| *o == q)
-                    .map_or(RealSlot::None, |k| RealSlot::Output(k as u16)),
+                Binding::Output(q) => RealSlot::Output(q.flat_index() as u16),
                 Binding::SeatAcceleration => RealSlot::Input,
                 Binding::State(s) => RealSlot::State(s.slot() as u16),
                 Binding::Derivative(s) => RealSlot::Derivative(s.slot() as u16),
@@ -1698,23 +1678,6 @@ static REAL_SLOTS: LazyLock<Vec<RealSlot>> = LazyLock::new(|| {
 /// list every step, so the lists are usually equal and read to the end anyway).
 fn same_references(a: &[u32], b: &[u32]) -> bool {
     a.len() == b.len() && a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0
-}
-
-/// The outputs in [`Quantity::all`] order.
-fn flatten(outputs: &Outputs, flat: &mut [f64; OUTPUT_COUNT]) {
-    let (compression, rest) = flat.split_at_mut(DISC_COUNT);
-    let (disc_force, rest) = rest.split_at_mut(DISC_COUNT);
-    let (body_force, rest) = rest.split_at_mut(BODY_COUNT);
-    compression.copy_from_slice(&outputs.compression);
-    disc_force.copy_from_slice(&outputs.disc_force);
-    body_force.copy_from_slice(&outputs.body_force);
-    rest.copy_from_slice(&[
-        outputs.seat_force,
-        outputs.head_acceleration,
-        outputs.dri,
-        outputs.dri_max,
-        outputs.cushion_compression,
-    ]);
 }
 
 /// Refuses to hand out a non-finite value under a status that would call it valid.
