@@ -39,6 +39,11 @@ fn damped_omega() -> f64 {
     DRI_OMEGA * (1.0 - DRI_ZETA * DRI_ZETA).sqrt()
 }
 
+/// Half the damped period π/ω_d (s), folded to a constant by the compiler.
+fn half_period() -> f64 {
+    std::f64::consts::PI / damped_omega()
+}
+
 /// ωτ below which the response comes from its Taylor series, and the most terms it takes: the
 /// terms fall at least like (ωτ)^k/k!, so 20 reach 1e-25 of the first (short steps stop early).
 const SERIES_BELOW: f64 = 0.5;
@@ -168,16 +173,14 @@ impl DriModel {
         let start = *state;
         let slope = (a_end - a_start) / h;
         let response = self.response(h);
-        *state = response.apply(start, a_start, slope);
-        let mut peak = dri_of(start[0]).max(dri_of(state[0]));
+        let end = step_ends(&response, start, a_start, a_end, slope);
+        *state = end.state;
+        let mut peak = end.peak;
         let at = |tau: f64| Response::at(tau).apply(start, a_start, slope);
-        let half_period = std::f64::consts::PI / damped_omega();
         // Within less than half a period δ̈ changes sign at most once; no change means δ̇ is
         // monotone and only a downward zero of δ̇ between the ends can hide a peak.
-        if h < half_period
-            && acceleration(start, a_start).signum() == acceleration(*state, a_end).signum()
-        {
-            if start[1] > 0.0 && state[1] < 0.0 {
+        if h < half_period() && end.same_curvature {
+            if end.turns_down {
                 peak = peak.max(dri_of(turning_point(
                     &at, a_start, slope, 0.0, h, start, *state,
                 )));
@@ -261,7 +264,7 @@ pub fn advance_lanes(
         &mut end_peaks,
         &mut from_ends,
     );
-    let short = h < std::f64::consts::PI / damped_omega();
+    let short = h < half_period();
     for l in (0..LANES).filter(|&l| whole[l]) {
         if short && from_ends[l] {
             states[l] = ends[l];
@@ -286,15 +289,43 @@ fn step_lanes(
     from_ends: &mut [bool; LANES],
 ) {
     for l in 0..LANES {
-        let start = starts[l];
         let slope = (a_end[l] - a_start[l]) / h;
-        let end = response.apply(start, a_start[l], slope);
-        ends[l] = end;
-        peaks[l] = dri_of(start[0]).max(dri_of(end[0]));
-        let turns_down = start[1] > 0.0 && end[1] < 0.0;
-        from_ends[l] = acceleration(start, a_start[l]).signum()
-            == acceleration(end, a_end[l]).signum()
-            && !turns_down;
+        let end = step_ends(response, starts[l], a_start[l], a_end[l], slope);
+        ends[l] = end.state;
+        peaks[l] = end.peak;
+        from_ends[l] = end.same_curvature && !end.turns_down;
+    }
+}
+
+/// A step's end and what its two ends tell of the peak between them.
+struct StepEnds {
+    state: [f64; 2],
+    /// The larger DRI of the two ends.
+    peak: f64,
+    /// Whether δ̈ has the same sign at both ends.
+    same_curvature: bool,
+    /// Whether δ̇ goes from rising to falling.
+    turns_down: bool,
+}
+
+/// The closed-form step from `start` and what its ends give, for [`DriModel::advance`] and the
+/// lanes alike (the same operations, so the same bits).
+#[inline(always)]
+fn step_ends(
+    response: &Response,
+    start: [f64; 2],
+    a_start: f64,
+    a_end: f64,
+    slope: f64,
+) -> StepEnds {
+    let state = response.apply(start, a_start, slope);
+    StepEnds {
+        state,
+        // dri_of is increasing: the DRI of the larger deflection, one product.
+        peak: dri_of(start[0].max(state[0])),
+        same_curvature: acceleration(start, a_start).signum()
+            == acceleration(state, a_end).signum(),
+        turns_down: start[1] > 0.0 && state[1] < 0.0,
     }
 }
 
@@ -396,7 +427,9 @@ pub fn hermite_peak(t0: f64, s0: [f64; 2], t1: f64, s1: [f64; 2]) -> f64 {
 
 /// DRI of a deflection δ (m).
 pub fn dri_of(deflection: f64) -> f64 {
-    DRI_OMEGA * DRI_OMEGA * deflection / STANDARD_GRAVITY
+    // A product by a constant, not a division.
+    const PER_DEFLECTION: f64 = DRI_OMEGA * DRI_OMEGA / STANDARD_GRAVITY;
+    PER_DEFLECTION * deflection
 }
 
 #[cfg(test)]

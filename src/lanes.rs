@@ -42,6 +42,8 @@ pub trait Real:
     fn raise_to(self, other: Self) -> Self;
     /// `self` where it is below `other`, else `other` (so a NaN in `self` is passed over).
     fn lower_to(self, other: Self) -> Self;
+    /// Whether every value (of every lane) is finite.
+    fn all_finite(values: &[Self]) -> bool;
 }
 
 impl Real for f64 {
@@ -61,6 +63,10 @@ impl Real for f64 {
     #[inline(always)]
     fn lower_to(self, other: Self) -> Self {
         if self < other { self } else { other }
+    }
+    #[inline(always)]
+    fn all_finite(values: &[Self]) -> bool {
+        crate::limits::all_finite(values)
     }
 }
 
@@ -136,6 +142,12 @@ impl Real for Lanes {
     #[inline(always)]
     fn lower_to(self, other: Self) -> Self {
         self.zip(other, f64::lower_to)
+    }
+    #[inline(always)]
+    fn all_finite(values: &[Self]) -> bool {
+        values.iter().fold(true, |finite, lanes| {
+            finite & crate::limits::all_finite(&lanes.0)
+        })
     }
 }
 

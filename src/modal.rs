@@ -64,9 +64,11 @@ pub enum Products {
     Portable,
 }
 
-/// x += A q and v += A q̇ over rows `first..first + ROWS` of the columns of A, in one pass over
+/// x = A q and v = A q̇ over rows `first..first + ROWS` of the columns of A, in one pass over
 /// the columns with the sums in registers; `FUSED` rounds each multiply-add once. For one run
-/// (`T = f64`) or several side by side ([`Lanes`]).
+/// (`T = f64`) or several side by side ([`Lanes`]). Returns whether those rows are finite,
+/// tested on the sums still in registers (loads of what was just stored, in other widths than
+/// it was stored with, would wait for the stores).
 #[inline(always)]
 fn accumulate<T: Real, const ROWS: usize, const FUSED: bool>(
     columns: &[Padded],
@@ -75,7 +77,7 @@ fn accumulate<T: Real, const ROWS: usize, const FUSED: bool>(
     first: usize,
     x: &mut [T; PADDED],
     v: &mut [T; PADDED],
-) {
+) -> bool {
     let zero = T::splat(0.0);
     let (mut xs, mut vs) = ([zero; ROWS], [zero; ROWS]);
     for ((column, &qj), &vj) in columns.iter().zip(q).zip(qd) {
@@ -94,27 +96,43 @@ fn accumulate<T: Real, const ROWS: usize, const FUSED: bool>(
     }
     x[first..first + ROWS].copy_from_slice(&xs);
     v[first..first + ROWS].copy_from_slice(&vs);
+    T::all_finite(&xs) & T::all_finite(&vs)
 }
 
 /// x = A q and v = A q̇, portable: blocks of rows, plain arithmetic.
-fn combine_portable(columns: &[Padded], q: &[f64], qd: &[f64], x: &mut Padded, v: &mut Padded) {
+fn combine_portable(
+    columns: &[Padded],
+    q: &[f64],
+    qd: &[f64],
+    x: &mut Padded,
+    v: &mut Padded,
+) -> bool {
+    let mut finite = true;
     for first in (0..PADDED).step_by(PORTABLE_ROWS) {
-        accumulate::<f64, PORTABLE_ROWS, false>(columns, q, qd, first, x, v);
+        finite &= accumulate::<f64, PORTABLE_ROWS, false>(columns, q, qd, first, x, v);
     }
+    finite
 }
 
 /// x = A q and v = A q̇ on the best kernel of this CPU: with AVX2 or AVX-512 all 28 rows of
 /// both sums stay in registers (14 ymm or 8 zmm) while the columns stream once.
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2+fma"))]
-fn combine_dispatched(columns: &[Padded], q: &[f64], qd: &[f64], x: &mut Padded, v: &mut Padded) {
+fn combine_dispatched(
+    columns: &[Padded],
+    q: &[f64],
+    qd: &[f64],
+    x: &mut Padded,
+    v: &mut Padded,
+) -> bool {
     if target_cfg_f!(target_feature = "fma") {
-        accumulate::<f64, PADDED, true>(columns, q, qd, 0, x, v);
+        accumulate::<f64, PADDED, true>(columns, q, qd, 0, x, v)
     } else {
-        combine_portable(columns, q, qd, x, v);
+        combine_portable(columns, q, qd, x, v)
     }
 }
 
-/// x = A q and v = A q̇ over the first `q.len()` columns of A.
+/// x = A q and v = A q̇ over the first `q.len()` columns of A, and whether every x and v is
+/// finite.
 fn combine(
     products: Products,
     columns: &[Padded],
@@ -122,18 +140,11 @@ fn combine(
     qd: &[f64],
     x: &mut Padded,
     v: &mut Padded,
-) {
+) -> bool {
     match products {
         Products::Dispatched => combine_dispatched(columns, q, qd, x, v),
         Products::Portable => combine_portable(columns, q, qd, x, v),
     }
-}
-
-/// Whether every x and ẋ is finite, on the widest vectors of this CPU (the arrays' fixed length
-/// unrolls the check).
-#[multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn point_finite(x: &Padded, v: &Padded) -> bool {
-    all_finite(x) & all_finite(v)
 }
 
 /// A padded vector of [`LANES`] runs side by side.
@@ -800,6 +811,7 @@ impl ModalIntegrator {
         let point = &mut state.points[state.current];
         point.x[..n].copy_from_slice(x);
         point.v[..n].copy_from_slice(v);
+        // A non-finite result shows in the check of the next step.
         combine(
             self.products,
             &self.projection_columns,
@@ -818,6 +830,7 @@ impl ModalIntegrator {
         point.q[..n].copy_from_slice(q);
         point.qd[..n].copy_from_slice(qd);
         let Point { q, qd, x, v } = point;
+        // A non-finite result shows in the check of the next step, and of the outputs.
         combine(self.products, &self.columns, &q[..n], &qd[..n], x, v);
     }
 
@@ -917,10 +930,9 @@ impl ModalIntegrator {
             }
         }
         let Point { q, qd, x, v } = next;
-        combine(self.products, &self.columns, &q[..n], &qd[..n], x, v);
         // x and ẋ suffice: every row of each (the padded ones too) sums a product with every
         // mode, so a non-finite q or q̇ reaches all of them (∞·0 is NaN).
-        if !point_finite(x, v) {
+        if !combine(self.products, &self.columns, &q[..n], &qd[..n], x, v) {
             return Err(Error::Numerical(
                 "the step would give a non-finite state".into(),
             ));

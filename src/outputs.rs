@@ -227,16 +227,9 @@ impl<'a, T> OutputSlots<'a, T> {
 }
 
 impl OutputSlots<'_, f64> {
-    /// Whether every output is finite. Part by part, each from its own start: in a flat array
-    /// the vectors read then line up with those the parts were just stored with (a load that
-    /// spans two stores waits for both).
-    pub fn all_finite(&self) -> bool {
-        slots_finite(self)
-    }
-
     /// [`Outputs::evaluate`] in place, from the displacements and velocities of every body
     /// (the pelvis 0 when it is strapped to the seat): fixed lengths, so that every loop
-    /// vectorises without branches.
+    /// vectorises without branches. Returns whether every output is finite.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn fill(
         &mut self,
@@ -247,8 +240,8 @@ impl OutputSlots<'_, f64> {
         g: f64,
         dri_deflection: f64,
         dri_max: f64,
-    ) {
-        chain_outputs(
+    ) -> bool {
+        let finite = chain_outputs(
             model.subject(),
             model.options().cushion,
             position,
@@ -259,6 +252,7 @@ impl OutputSlots<'_, f64> {
         );
         *self.dri = dri_of(dri_deflection);
         *self.dri_max = dri_max;
+        finite & self.dri.is_finite() & dri_max.is_finite()
     }
 }
 
@@ -360,6 +354,7 @@ impl Outputs {
         position[..n].copy_from_slice(&x[..n]);
         velocity[..n].copy_from_slice(&v[..n]);
         let mut outputs = Outputs::zeros();
+        // Finite or not, as computed: the interface is where that is refused.
         outputs
             .slots()
             .fill(model, &position, &velocity, a, g, dri_deflection, dri_max);
@@ -386,24 +381,11 @@ impl Outputs {
     }
 }
 
-/// [`OutputSlots::all_finite`] on the widest vectors of this CPU (the fixed lengths unroll the
-/// check).
-#[multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
-fn slots_finite<'a>(outputs: &OutputSlots<'a, f64>) -> bool {
-    all_finite(&*outputs.compression)
-        & all_finite(&*outputs.disc_force)
-        & all_finite(&*outputs.body_force)
-        & all_finite(&[
-            *outputs.seat_force,
-            *outputs.head_acceleration,
-            *outputs.dri,
-            *outputs.dri_max,
-            *outputs.cushion_compression,
-        ])
-}
-
 /// The chain's outputs at one state (all but the DRI's): disc compressions and forces, body
-/// forces, the seat force along its load path and the head's acceleration.
+/// forces, the seat force along its load path and the head's acceleration; and whether they
+/// are all finite, tested here on the values just computed (mostly still in registers: loads
+/// of what was just stored, in other widths than it was stored with, would wait for the
+/// stores).
 #[multiversion(targets("x86_64+avx+avx2+fma+avx512f+avx512vl", "x86_64+avx+avx2"))]
 fn chain_outputs<'a>(
     subject: &Subject,
@@ -413,8 +395,16 @@ fn chain_outputs<'a>(
     a: f64,
     g: f64,
     outputs: &mut OutputSlots<'a, f64>,
-) {
+) -> bool {
     chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
+    all_finite(&*outputs.compression)
+        & all_finite(&*outputs.disc_force)
+        & all_finite(&*outputs.body_force)
+        & all_finite(&[
+            *outputs.seat_force,
+            *outputs.head_acceleration,
+            *outputs.cushion_compression,
+        ])
 }
 
 /// [`chain_outputs`] of one run or of several side by side: fixed lengths, so that every loop

@@ -376,8 +376,9 @@ impl Simulation {
     }
 
     /// [`Self::outputs`] written into `outputs`; after a modal step straight from the
-    /// integrator's padded state, which is the committed one.
-    pub fn outputs_into(&self, a: f64, outputs: &mut OutputSlots<'_, f64>) {
+    /// integrator's padded state, which is the committed one. Returns whether every output is
+    /// finite.
+    pub fn outputs_into(&self, a: f64, outputs: &mut OutputSlots<'_, f64>) -> bool {
         let g = self.model.options().gravity;
         let (deflection, dri_max) = (self.state.dri[0], self.state.dri_max);
         if let Integrator::Modal {
@@ -387,13 +388,13 @@ impl Simulation {
         } = &self.integrator
         {
             let (position, velocity) = modal.bodies();
-            outputs.fill(&self.model, position, velocity, a, g, deflection, dri_max);
+            outputs.fill(&self.model, position, velocity, a, g, deflection, dri_max)
         } else {
             let n = self.model.dof();
             let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
             position[..n].copy_from_slice(&self.state.x);
             velocity[..n].copy_from_slice(&self.state.v);
-            outputs.fill(&self.model, &position, &velocity, a, g, deflection, dri_max);
+            outputs.fill(&self.model, &position, &velocity, a, g, deflection, dri_max)
         }
     }
 }

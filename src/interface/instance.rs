@@ -763,13 +763,14 @@ impl<S: LogSink> Instance<S> {
             };
             // Evaluated in place, in the order importers read them.
             let mut outputs = OutputSlots::flat(&mut self.flat_outputs);
-            sim.outputs_into(input, &mut outputs);
+            // Checked once here, so a read of outputs need not check each value again.
+            let finite = sim.outputs_into(input, &mut outputs);
             if model_exchange {
-                // The committed maximum over accepted steps, and the DRI now.
+                // The committed maximum over accepted steps, and the DRI now (finite when both
+                // are).
                 *outputs.dri_max = outputs.dri_max.max(*outputs.dri);
             }
-            // Checked once here, so a read of outputs need not check each value again.
-            if !outputs.all_finite() {
+            if !finite {
                 require_finite(&self.flat_outputs, |k| {
                     OUTPUT_NAMES.get(k).map_or("an output", |n| n.as_str())
                 })?;
