@@ -578,11 +578,13 @@ impl ModalState {
     }
 
     /// Displacements after the last step (or as projected).
+    #[inline]
     pub fn x(&self) -> &[f64] {
         &self.points[self.current].x[..self.dof]
     }
 
     /// Velocities after the last step (or as projected).
+    #[inline]
     pub fn v(&self) -> &[f64] {
         &self.points[self.current].v[..self.dof]
     }

@@ -397,9 +397,11 @@ fn chain_outputs<'a>(
     outputs: &mut OutputSlots<'a, f64>,
 ) -> bool {
     chain_outputs_of(subject, cushion, position, velocity, a, g, outputs);
-    all_finite(&*outputs.compression)
-        & all_finite(&*outputs.disc_force)
-        & all_finite(&*outputs.body_force)
+    // Sums, differences and products of finite values are finite or overflow, and a non-finite
+    // operand makes them non-finite; each compression enters its disc's force, and each disc
+    // force a body force: finite body forces (with the outputs beside them) mean finite
+    // compressions and disc forces. A third of the values to test.
+    all_finite(&*outputs.body_force)
         & all_finite(&[
             *outputs.seat_force,
             *outputs.head_acceleration,
@@ -507,6 +509,55 @@ mod tests {
             .unwrap();
         }
         sim
+    }
+
+    /// `fill` calls the outputs finite exactly when all of them are: a NaN or an infinity in
+    /// any displacement or velocity, or one so large that a force overflows, is seen.
+    #[test]
+    fn fill_tells_whether_every_output_is_finite() {
+        let as_array = |values: &[f64]| -> [f64; BODY_COUNT] {
+            std::array::from_fn(|i| values.get(i).copied().unwrap_or(0.0))
+        };
+        for model in models() {
+            let sim = mid_pulse(&model);
+            let s = sim.state();
+            let (x, v) = (as_array(&s.x), as_array(&s.v));
+            let mut checked = 0;
+            for body in 0..model.dof() {
+                for bad in [
+                    f64::NAN,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    1e305,
+                    -1e305,
+                    1e200,
+                ] {
+                    for (position, velocity) in [(with(&x, body, bad), v), (x, with(&v, body, bad))]
+                    {
+                        let mut outputs = Outputs::zeros();
+                        let finite = outputs
+                            .slots()
+                            .fill(&model, &position, &velocity, 120.0, 9.81, s.dri[0], 0.5);
+                        let all = as_vec(&outputs).iter().all(|o| o.is_finite());
+                        assert_eq!(finite, all, "body {body}, {bad}");
+                        checked += usize::from(!finite);
+                    }
+                }
+            }
+            assert!(checked > 4 * model.dof(), "{checked} non-finite cases");
+            let mut outputs = Outputs::zeros();
+            assert!(
+                outputs
+                    .slots()
+                    .fill(&model, &x, &v, 120.0, 9.81, s.dri[0], 0.5)
+            );
+        }
+    }
+
+    fn with(values: &[f64; BODY_COUNT], i: usize, value: f64) -> [f64; BODY_COUNT] {
+        let mut changed = *values;
+        changed[i] = value;
+        changed
     }
 
     /// The flat array is the outputs in [`Quantity::all`] order, each at its `flat_index`.

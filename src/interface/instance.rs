@@ -585,21 +585,28 @@ impl<S: LogSink> Instance<S> {
         }
     }
 
+    #[inline]
     pub(crate) fn require(&self, allowed: &[Phase]) -> Result<(), String> {
         if allowed.contains(&self.phase) {
-            return Ok(());
+            Ok(())
+        } else {
+            Err(self.not_allowed(allowed))
         }
+    }
+
+    #[cold]
+    fn not_allowed(&self, allowed: &[Phase]) -> String {
         let mut names: Vec<&str> = Vec::new();
         for name in allowed.iter().filter_map(|&p| Self::state_name(p)) {
             if !names.contains(&name) {
                 names.push(name);
             }
         }
-        Err(format!(
+        format!(
             "not allowed in state {} (allowed in [{}])",
             Self::state_name(self.phase).unwrap_or("Error"),
             names.join(", ")
-        ))
+        )
     }
 
     /// The standard's name of the state `phase` is: FMI 3.0 has one Step Mode where FMI 2.0
