@@ -72,7 +72,7 @@ static void check(Status s, const char *what) {
 
 #define STEPS 500
 #define H 1e-3
-#define REPEATS 40
+#define REPEATS 1000
 
 /* The paper's ramp: 192 m/s^2 at 0.25 s (6 H / tc^3 with H = 2 m, tc = 0.25 s), then 0. */
 static double ramp(double t) { return t < 0.25 ? 768.0 * t : 0.0; }
@@ -94,90 +94,73 @@ static void restart(Component c) {
     check(enter_init(c), "enter");
 }
 
-/* Best time per step (s) of a 0.5 s run: SetReal of the input and its derivative, DoStep, and
+/* Time per step (s) of one 0.5 s run: SetReal of the input and its derivative, DoStep, and
  * GetReal of `n` outputs (none when n is 0). */
 static double step_time(Component c, VR input, const VR *outputs, size_t n, VR solver_vr,
                         int solver) {
     static double values[512];
     const int order = 1;
-    double best = 1e9;
-    for (int r = 0; r < REPEATS; r++) {
-        restart(c);
-        check(set_integer(c, &solver_vr, 1, &solver), "solver");
-        check(exit_init(c), "exit");
-        double t0 = now();
-        for (int k = 0; k < STEPS; k++) {
-            double t = k * H, a = ramp(t), rate = (ramp(t + H) - a) / H;
-            set_real(c, &input, 1, &a);
-            set_input_derivatives(c, &input, 1, &order, &rate);
-            check(do_step(c, t, H, 1), "step");
-            if (n) get_real(c, outputs, n, values);
-        }
-        double dt = (now() - t0) / STEPS;
-        if (dt < best) best = dt;
+    restart(c);
+    check(set_integer(c, &solver_vr, 1, &solver), "solver");
+    check(exit_init(c), "exit");
+    double t0 = now();
+    for (int k = 0; k < STEPS; k++) {
+        double t = k * H, a = ramp(t), rate = (ramp(t + H) - a) / H;
+        set_real(c, &input, 1, &a);
+        set_input_derivatives(c, &input, 1, &order, &rate);
+        check(do_step(c, t, H, 1), "step");
+        if (n) get_real(c, outputs, n, values);
     }
-    return best;
+    return (now() - t0) / STEPS;
 }
 
-/* Best time of GetReal of one output: the first call after a step (which computes the outputs)
- * when `first` is set, else a call repeated on the same state. */
+/* Time of GetReal of one output over one 0.5 s run, the clock's own cost included: the first
+ * call after a step (which computes the outputs) when `first` is set, else a call repeated on
+ * the same state. */
 static double one_output_time(Component c, VR input, VR output, int first) {
-    double value, best = 1e9;
-    for (int r = 0; r < REPEATS; r++) {
-        restart(c);
-        check(exit_init(c), "exit");
-        double total = 0;
-        for (int k = 0; k < STEPS; k++) {
-            double t = k * H, a = ramp(t);
-            set_real(c, &input, 1, &a);
-            check(do_step(c, t, H, 1), "step");
-            if (!first) get_real(c, &output, 1, &value);
-            double t0 = now();
-            get_real(c, &output, 1, &value);
-            total += now() - t0;
-        }
-        double dt = total / STEPS;
-        if (dt < best) best = dt;
+    double value, total = 0;
+    restart(c);
+    check(exit_init(c), "exit");
+    for (int k = 0; k < STEPS; k++) {
+        double t = k * H, a = ramp(t);
+        set_real(c, &input, 1, &a);
+        check(do_step(c, t, H, 1), "step");
+        if (!first) get_real(c, &output, 1, &value);
+        double t0 = now();
+        get_real(c, &output, 1, &value);
+        total += now() - t0;
     }
-    return best;
+    return total / STEPS;
 }
 
-/* The clock's own cost, to subtract from the single-call timings above. */
+/* The clock's own cost, to subtract from the single-call timings above (best from best). */
 static double clock_cost(void) {
-    double best = 1e9;
-    for (int r = 0; r < REPEATS; r++) {
-        double total = 0;
-        for (int k = 0; k < STEPS; k++) {
-            double t0 = now();
-            total += now() - t0;
-        }
-        if (total / STEPS < best) best = total / STEPS;
+    double total = 0;
+    for (int k = 0; k < STEPS; k++) {
+        double t0 = now();
+        total += now() - t0;
     }
-    return best;
+    return total / STEPS;
 }
 
 /* The yardstick: y = A x with a dense 50x50 A stored by columns, as a sum of scaled columns
- * (the form the compiler vectorises without reassociating sums). */
+ * (the form the compiler vectorises without reassociating sums); time per product (s) over
+ * 2,000 products. */
 static double matvec_time(void) {
     enum { N = 50 };
     static double a[N * N], x[N], y[N];
     for (int i = 0; i < N * N; i++) a[i] = 1.0 / (1 + i % 97);
     for (int i = 0; i < N; i++) x[i] = 1e-3 * i;
-    double best = 1e9;
-    for (int r = 0; r < REPEATS; r++) {
-        double t0 = now();
-        for (int k = 0; k < 20000; k++) {
-            for (int i = 0; i < N; i++) y[i] = 0;
-            for (int j = 0; j < N; j++) {
-                const double xj = x[j];
-                for (int i = 0; i < N; i++) y[i] += a[j * N + i] * xj;
-            }
-            x[k % N] = y[(k + 7) % N] * 1e-3; /* keep the products dependent and alive */
+    double t0 = now();
+    for (int k = 0; k < 2000; k++) {
+        for (int i = 0; i < N; i++) y[i] = 0;
+        for (int j = 0; j < N; j++) {
+            const double xj = x[j];
+            for (int i = 0; i < N; i++) y[i] += a[j * N + i] * xj;
         }
-        double dt = (now() - t0) / 20000;
-        if (dt < best) best = dt;
+        x[k % N] = y[(k + 7) % N] * 1e-3; /* keep the products dependent and alive */
     }
-    return best;
+    return (now() - t0) / 2000;
 }
 
 int main(int argc, char **argv) {
@@ -210,25 +193,38 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < n; i++) outputs[i] = (VR)atoi(argv[5 + i]);
 
     Component c = start(guid, solver_vr, 1);
-    double matvec = matvec_time(), clock = clock_cost();
-    struct {
-        const char *what;
-        double seconds;
-    } rows[] = {
-        {"dense 50x50 matrix-vector product (C, -O3 -march=native)", matvec},
-        {"exact: SetReal + DoStep + GetReal of every output", step_time(c, input, outputs, n,
-                                                                       solver_vr, 1)},
-        {"exact: SetReal + DoStep", step_time(c, input, outputs, 0, solver_vr, 1)},
-        {"newmark: SetReal + DoStep + GetReal of every output",
-         step_time(c, input, outputs, n, solver_vr, 2)},
-        {"GetReal of one output, first after a step", one_output_time(c, input, outputs[n - 1], 1) - clock},
-        {"GetReal of one output, again", one_output_time(c, input, outputs[n - 1], 0) - clock},
+    enum { ROWS = 6, CLOCK = ROWS };
+    const char *what[ROWS] = {
+        "dense 50x50 matrix-vector product (C, -O3 -march=native)",
+        "exact: SetReal + DoStep + GetReal of every output",
+        "exact: SetReal + DoStep",
+        "newmark: SetReal + DoStep + GetReal of every output",
+        "GetReal of one output, first after a step",
+        "GetReal of one output, again",
     };
+    /* The machine's speed drifts within seconds: every repetition times each operation once, so
+     * that the best of each comes from the same spells of the machine's speed. */
+    double best[ROWS + 1];
+    for (int i = 0; i <= ROWS; i++) best[i] = 1e9;
+    for (int r = 0; r < REPEATS; r++) {
+        double seconds[ROWS + 1] = {
+            matvec_time(),
+            step_time(c, input, outputs, n, solver_vr, 1),
+            step_time(c, input, outputs, 0, solver_vr, 1),
+            step_time(c, input, outputs, n, solver_vr, 2),
+            one_output_time(c, input, outputs[n - 1], 1),
+            one_output_time(c, input, outputs[n - 1], 0),
+            clock_cost(),
+        };
+        for (int i = 0; i <= ROWS; i++)
+            if (seconds[i] < best[i]) best[i] = seconds[i];
+    }
+    best[4] -= best[CLOCK];
+    best[5] -= best[CLOCK];
     free_instance(c);
-    printf("%-58s %10s %8s\n", "operation (h = 1 ms, best of 40 runs of 0.5 s)", "ns", "ratio");
-    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
-        printf("%-58s %10.1f %8.2f\n", rows[i].what, rows[i].seconds * 1e9,
-               rows[i].seconds / matvec);
+    printf("%-58s %10s %8s\n", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
+    for (int i = 0; i < ROWS; i++)
+        printf("%-58s %10.1f %8.2f\n", what[i], best[i] * 1e9, best[i] / best[0]);
     printf("(%zu outputs; ratio: to the dense 50x50 product measured in this run)\n", n);
     return 0;
 }
