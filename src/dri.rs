@@ -149,16 +149,16 @@ pub struct DriModel {
 }
 
 impl DriModel {
-    /// The response over `h`, kept for the next step of the same size.
-    fn response(&mut self, h: f64) -> Response {
-        match self.last_step {
-            Some((step, response)) if same_step(step, h) => response,
-            _ => {
-                let response = Response::at(h);
-                self.last_step = Some((h, response));
-                response
-            }
+    /// The response over `h`, kept for the next step of the same size. By reference: a copy
+    /// on the stack, read back in other widths than it was written with, waits for its stores.
+    fn response(&mut self, h: f64) -> &Response {
+        if !matches!(self.last_step, Some((step, _)) if same_step(step, h)) {
+            self.last_step = Some((h, Response::at(h)));
         }
+        let Some((_, response)) = &self.last_step else {
+            unreachable!("set above")
+        };
+        response
     }
 
     /// Advances (δ, δ̇) by `h` with the seat acceleration linear from `a_start` to `a_end`, and
@@ -173,7 +173,7 @@ impl DriModel {
         let start = *state;
         let slope = (a_end - a_start) / h;
         let response = self.response(h);
-        let end = step_ends(&response, start, a_start, a_end, slope);
+        let end = step_ends(response, start, a_start, a_end, slope);
         *state = end.state;
         let mut peak = end.peak;
         let at = |tau: f64| Response::at(tau).apply(start, a_start, slope);
@@ -255,7 +255,7 @@ pub fn advance_lanes(
     let mut from_ends = [false; LANES];
     let mut end_peaks = [0.0; LANES];
     step_lanes(
-        &response,
+        response,
         states,
         h,
         a_start,
