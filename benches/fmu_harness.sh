@@ -21,10 +21,10 @@ outputs = [v.get("valueReference") for v in variables if v.get("causality") == "
 print(root.get("guid"), vr["seat_acceleration"], vr["solver"], *outputs)
 EOF
 )
-# The machine's speed drifts between measurements: the FMU and numpy are timed in turn for three
+# The machine's speed drifts between measurements: the FMU and numpy are timed in turn for five
 # rounds and each figure is its best over them, so that the ratio compares the two at the same
 # (best) speed of the machine.
-rounds=3
+rounds=5
 for round in $(seq "$rounds"); do
     "$work/harness" "$work/fmu/binaries/linux64/SpineEjection.so" "${args[@]}" > "$work/fmu.$round"
     python3 benches/support/numpy_newmark_step.py > "$work/numpy.$round"

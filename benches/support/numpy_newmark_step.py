@@ -1,6 +1,7 @@
 """Prints the time (ns) of one step of a plain numpy Newmark loop (average acceleration, dense
-matrices) of the spine model, the best of 7 repetitions of 2,000 steps: the yardstick of
-benches/fmu_harness.sh."""
+matrices) of the spine model, the best of 60 repetitions of 500 steps (many short ones, as the
+FMU's are timed, so that both have the same chances of the machine's fast spells): the yardstick
+of benches/fmu_harness.sh."""
 
 import sys
 import timeit
@@ -28,4 +29,4 @@ def step(u=9.81):
     x, v = x1, v1
 
 
-print(min(timeit.repeat(step, number=2000, repeat=7)) / 2000 * 1e9)
+print(min(timeit.repeat(step, number=500, repeat=60)) / 500 * 1e9)
