@@ -318,19 +318,26 @@ fn time_tolerance(time: f64, elapsed: f64, h: f64) -> f64 {
 }
 
 /// Refuses a value outside the variable's declared range, naming the variable.
+#[inline]
 pub(crate) fn check_range(variable: &Variable, range: Range, x: f64) -> Result<(), String> {
     if range.contains(x) {
-        return Ok(());
+        Ok(())
+    } else {
+        Err(out_of_range(variable, range, x))
     }
+}
+
+#[cold]
+fn out_of_range(variable: &Variable, range: Range, x: f64) -> String {
     let unit = if variable.unit.is_empty() {
         String::new()
     } else {
         format!(" {}", variable.unit)
     };
-    Err(format!(
+    format!(
         "{} = {x}{unit} is outside its range [{}, {}]{unit} (modelDescription.xml min/max)",
         variable.name, range.min, range.max
-    ))
+    )
 }
 
 /// Logging through the importer's callback, per category.
@@ -1682,8 +1689,10 @@ static REAL_SLOTS: LazyLock<Vec<RealSlot>> = LazyLock::new(|| {
 });
 
 /// Whether two lists of value references are equal: every pair compared, the differences or-ed
-/// without an early exit, so that the loop vectorises inline (an importer asks with the same
-/// list every step, so the lists are usually equal and read to the end anyway).
+/// without an early exit, so that the loop vectorises, on the widest vectors of this CPU (an
+/// importer asks with the same list every step, so the lists are usually equal and read to the
+/// end anyway).
+#[multiversion::multiversion(targets("x86_64+avx+avx2+avx512f+avx512vl", "x86_64+avx+avx2"))]
 fn same_references(a: &[u32], b: &[u32]) -> bool {
     a.len() == b.len() && a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0
 }
