@@ -1,15 +1,18 @@
 /* Times the packaged FMU through its C ABI, as a co-simulation master calls it, beside a dense
  * 50x50 matrix-vector product compiled here (the yardstick, measured in the same run).
  *
- *   fmu_harness LIBRARY GUID VR_INPUT VR_SOLVER VR_OUTPUT...
+ *   fmu_harness LIBRARY[:BASELINE] GUID VR_INPUT VR_SOLVER VR_OUTPUT...
  *
- * Prints, per operation, the best time over several repetitions (ns) and its ratio to the
- * product. Built and run by benches/fmu_harness.sh. */
+ * Prints, per operation, the best time over many repetitions (ns) and its ratio to the product.
+ * With a BASELINE library (another build of the same FMU, same GUID and value references) each
+ * repetition times both in turn, and a column gives LIBRARY's time over BASELINE's. Built and
+ * run by benches/fmu_harness.sh. */
 #define _POSIX_C_SOURCE 199309L
 #include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 typedef void *Component;
@@ -35,18 +38,24 @@ static void logger(void *env, const char *name, Status status, const char *categ
     va_end(args);
 }
 
-static Component (*instantiate)(const char *, int, const char *, const char *, const Callbacks *,
-                                int, int);
-static Status (*setup)(Component, int, double, double, int, double);
-static Status (*enter_init)(Component);
-static Status (*exit_init)(Component);
-static Status (*reset)(Component);
-static Status (*set_real)(Component, const VR *, size_t, const double *);
-static Status (*set_integer)(Component, const VR *, size_t, const int *);
-static Status (*set_input_derivatives)(Component, const VR *, size_t, const int *, const double *);
-static Status (*do_step)(Component, double, double, int);
-static Status (*get_real)(Component, const VR *, size_t, double *);
-static void (*free_instance)(Component);
+/* The FMI 2.0 functions of one loaded library. */
+typedef struct {
+    Component (*instantiate)(const char *, int, const char *, const char *, const Callbacks *, int,
+                             int);
+    Status (*setup)(Component, int, double, double, int, double);
+    Status (*enter_init)(Component);
+    Status (*exit_init)(Component);
+    Status (*reset)(Component);
+    Status (*set_real)(Component, const VR *, size_t, const double *);
+    Status (*set_integer)(Component, const VR *, size_t, const int *);
+    Status (*set_input_derivatives)(Component, const VR *, size_t, const int *, const double *);
+    Status (*do_step)(Component, double, double, int);
+    Status (*get_real)(Component, const VR *, size_t, double *);
+    void (*free_instance)(Component);
+} Fmu;
+
+/* The library being timed. */
+static const Fmu *fmu;
 
 static void *symbol(void *library, const char *name) {
     void *f = dlsym(library, name);
@@ -79,19 +88,19 @@ static double ramp(double t) { return t < 0.25 ? 768.0 * t : 0.0; }
 
 static Component start(const char *guid, VR solver_vr, int solver) {
     static Callbacks callbacks = {logger, calloc, free, NULL, NULL};
-    Component c = instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
+    Component c = fmu->instantiate("bench", 1, guid, NULL, &callbacks, 0, 0);
     if (!c) exit(1);
-    check(setup(c, 0, 0.0, 0.0, 0, 0.0), "setup");
-    check(enter_init(c), "enter");
-    check(set_integer(c, &solver_vr, 1, &solver), "solver");
-    check(exit_init(c), "exit");
+    check(fmu->setup(c, 0, 0.0, 0.0, 0, 0.0), "setup");
+    check(fmu->enter_init(c), "enter");
+    check(fmu->set_integer(c, &solver_vr, 1, &solver), "solver");
+    check(fmu->exit_init(c), "exit");
     return c;
 }
 
 static void restart(Component c) {
-    check(reset(c), "reset");
-    check(setup(c, 0, 0.0, 0.0, 0, 0.0), "setup");
-    check(enter_init(c), "enter");
+    check(fmu->reset(c), "reset");
+    check(fmu->setup(c, 0, 0.0, 0.0, 0, 0.0), "setup");
+    check(fmu->enter_init(c), "enter");
 }
 
 /* Time per step (s) of one 0.5 s run: SetReal of the input and its derivative, DoStep, and
@@ -101,15 +110,15 @@ static double step_time(Component c, VR input, const VR *outputs, size_t n, VR s
     static double values[512];
     const int order = 1;
     restart(c);
-    check(set_integer(c, &solver_vr, 1, &solver), "solver");
-    check(exit_init(c), "exit");
+    check(fmu->set_integer(c, &solver_vr, 1, &solver), "solver");
+    check(fmu->exit_init(c), "exit");
     double t0 = now();
     for (int k = 0; k < STEPS; k++) {
         double t = k * H, a = ramp(t), rate = (ramp(t + H) - a) / H;
-        set_real(c, &input, 1, &a);
-        set_input_derivatives(c, &input, 1, &order, &rate);
-        check(do_step(c, t, H, 1), "step");
-        if (n) get_real(c, outputs, n, values);
+        fmu->set_real(c, &input, 1, &a);
+        fmu->set_input_derivatives(c, &input, 1, &order, &rate);
+        check(fmu->do_step(c, t, H, 1), "step");
+        if (n) fmu->get_real(c, outputs, n, values);
     }
     return (now() - t0) / STEPS;
 }
@@ -120,14 +129,14 @@ static double step_time(Component c, VR input, const VR *outputs, size_t n, VR s
 static double one_output_time(Component c, VR input, VR output, int first) {
     double value, total = 0;
     restart(c);
-    check(exit_init(c), "exit");
+    check(fmu->exit_init(c), "exit");
     for (int k = 0; k < STEPS; k++) {
         double t = k * H, a = ramp(t);
-        set_real(c, &input, 1, &a);
-        check(do_step(c, t, H, 1), "step");
-        if (!first) get_real(c, &output, 1, &value);
+        fmu->set_real(c, &input, 1, &a);
+        check(fmu->do_step(c, t, H, 1), "step");
+        if (!first) fmu->get_real(c, &output, 1, &value);
         double t0 = now();
-        get_real(c, &output, 1, &value);
+        fmu->get_real(c, &output, 1, &value);
         total += now() - t0;
     }
     return total / STEPS;
@@ -163,27 +172,41 @@ static double matvec_time(void) {
     return (now() - t0) / 2000;
 }
 
-int main(int argc, char **argv) {
-    if (argc < 6) {
-        fprintf(stderr, "usage: %s LIBRARY GUID VR_INPUT VR_SOLVER VR_OUTPUT...\n", argv[0]);
-        return 2;
-    }
-    void *library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+static Fmu load(const char *path) {
+    void *library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!library) {
         fprintf(stderr, "%s\n", dlerror());
+        exit(2);
+    }
+    Fmu f = {
+        symbol(library, "fmi2Instantiate"),
+        symbol(library, "fmi2SetupExperiment"),
+        symbol(library, "fmi2EnterInitializationMode"),
+        symbol(library, "fmi2ExitInitializationMode"),
+        symbol(library, "fmi2Reset"),
+        symbol(library, "fmi2SetReal"),
+        symbol(library, "fmi2SetInteger"),
+        symbol(library, "fmi2SetRealInputDerivatives"),
+        symbol(library, "fmi2DoStep"),
+        symbol(library, "fmi2GetReal"),
+        symbol(library, "fmi2FreeInstance"),
+    };
+    return f;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 6) {
+        fprintf(stderr, "usage: %s LIBRARY[:BASELINE] GUID VR_INPUT VR_SOLVER VR_OUTPUT...\n",
+                argv[0]);
         return 2;
     }
-    instantiate = symbol(library, "fmi2Instantiate");
-    setup = symbol(library, "fmi2SetupExperiment");
-    enter_init = symbol(library, "fmi2EnterInitializationMode");
-    exit_init = symbol(library, "fmi2ExitInitializationMode");
-    reset = symbol(library, "fmi2Reset");
-    set_real = symbol(library, "fmi2SetReal");
-    set_integer = symbol(library, "fmi2SetInteger");
-    set_input_derivatives = symbol(library, "fmi2SetRealInputDerivatives");
-    do_step = symbol(library, "fmi2DoStep");
-    get_real = symbol(library, "fmi2GetReal");
-    free_instance = symbol(library, "fmi2FreeInstance");
+    /* Each build is its own library (RTLD_LOCAL): both can be loaded side by side. */
+    char *baseline = strchr(argv[1], ':');
+    if (baseline) *baseline++ = '\0';
+    int libraries = baseline ? 2 : 1;
+    Fmu fmus[2];
+    fmus[0] = load(argv[1]);
+    if (baseline) fmus[1] = load(baseline);
 
     const char *guid = argv[2];
     VR input = (VR)atoi(argv[3]), solver_vr = (VR)atoi(argv[4]);
@@ -192,7 +215,11 @@ int main(int argc, char **argv) {
     VR outputs[512];
     for (size_t i = 0; i < n; i++) outputs[i] = (VR)atoi(argv[5 + i]);
 
-    Component c = start(guid, solver_vr, 1);
+    Component instances[2];
+    for (int l = 0; l < libraries; l++) {
+        fmu = &fmus[l];
+        instances[l] = start(guid, solver_vr, 1);
+    }
     enum { ROWS = 6, CLOCK = ROWS };
     const char *what[ROWS] = {
         "dense 50x50 matrix-vector product (C, -O3 -march=native)",
@@ -202,29 +229,43 @@ int main(int argc, char **argv) {
         "GetReal of one output, first after a step",
         "GetReal of one output, again",
     };
-    /* The machine's speed drifts within seconds: every repetition times each operation once, so
-     * that the best of each comes from the same spells of the machine's speed. */
-    double best[ROWS + 1];
-    for (int i = 0; i <= ROWS; i++) best[i] = 1e9;
+    /* The machine's speed drifts within seconds: every repetition times each operation (of each
+     * library) once, so that the best of each comes from the same spells of the machine's
+     * speed. */
+    double best[2][ROWS + 1];
+    for (int l = 0; l < 2; l++)
+        for (int i = 0; i <= ROWS; i++) best[l][i] = 1e9;
     for (int r = 0; r < REPEATS; r++) {
-        double seconds[ROWS + 1] = {
-            matvec_time(),
-            step_time(c, input, outputs, n, solver_vr, 1),
-            step_time(c, input, outputs, 0, solver_vr, 1),
-            step_time(c, input, outputs, n, solver_vr, 2),
-            one_output_time(c, input, outputs[n - 1], 1),
-            one_output_time(c, input, outputs[n - 1], 0),
-            clock_cost(),
-        };
-        for (int i = 0; i <= ROWS; i++)
-            if (seconds[i] < best[i]) best[i] = seconds[i];
+        for (int l = 0; l < libraries; l++) {
+            fmu = &fmus[l];
+            Component c = instances[l];
+            double seconds[ROWS + 1] = {
+                matvec_time(),
+                step_time(c, input, outputs, n, solver_vr, 1),
+                step_time(c, input, outputs, 0, solver_vr, 1),
+                step_time(c, input, outputs, n, solver_vr, 2),
+                one_output_time(c, input, outputs[n - 1], 1),
+                one_output_time(c, input, outputs[n - 1], 0),
+                clock_cost(),
+            };
+            for (int i = 0; i <= ROWS; i++)
+                if (seconds[i] < best[l][i]) best[l][i] = seconds[i];
+        }
     }
-    best[4] -= best[CLOCK];
-    best[5] -= best[CLOCK];
-    free_instance(c);
-    printf("%-58s %10s %8s\n", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
-    for (int i = 0; i < ROWS; i++)
-        printf("%-58s %10.1f %8.2f\n", what[i], best[i] * 1e9, best[i] / best[0]);
+    for (int l = 0; l < libraries; l++) {
+        fmu = &fmus[l];
+        fmu->free_instance(instances[l]);
+        best[l][4] -= best[l][CLOCK];
+        best[l][5] -= best[l][CLOCK];
+    }
+    printf("%-58s %10s %8s", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
+    printf(baseline ? " %10s %8s\n" : "\n", "baseline", "/ base");
+    for (int i = 0; i < ROWS; i++) {
+        printf("%-58s %10.1f %8.2f", what[i], best[0][i] * 1e9, best[0][i] / best[0][0]);
+        if (baseline)
+            printf(" %10.1f %8.2f", best[1][i] * 1e9, best[0][i] / best[1][i]);
+        printf("\n");
+    }
     printf("(%zu outputs; ratio: to the dense 50x50 product measured in this run)\n", n);
     return 0;
 }

@@ -4,12 +4,30 @@
 # numpy Newmark loop of the same model (benches/support/numpy_newmark_step.py), and how many
 # times faster the FMU's steps are.
 #   bash benches/fmu_harness.sh            (packages the FMU first)
+#   bash benches/fmu_harness.sh REVISION   (also packages REVISION's FMU, in a temporary
+#                                           worktree, and times both builds in turn, repetition
+#                                           by repetition: a before/after that the machine's
+#                                           changes of speed do not skew)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-fmu="$(cargo run --release -q -p packaging | sed -n 's/^wrote //p' | tail -n 1)"
+root="$PWD"
 work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+cleanup() {
+    if [ -d "$work/baseline-tree" ]; then git worktree remove --force "$work/baseline-tree"; fi
+    rm -rf "$work"
+}
+trap cleanup EXIT
+fmu="$(cargo run --release -q -p packaging | sed -n 's/^wrote //p' | tail -n 1)"
 python3 -m zipfile -e "$fmu" "$work/fmu"
+library="$work/fmu/binaries/linux64/SpineEjection.so"
+if [ $# -ge 1 ]; then
+    git worktree add --detach -q "$work/baseline-tree" "$1"
+    # Its own target directory, kept between runs (the worktree's path changes every time).
+    baseline_fmu="$(cd "$work/baseline-tree" && CARGO_TARGET_DIR="$root/target/baseline" \
+        cargo run --release -q -p packaging | sed -n 's/^wrote //p' | tail -n 1)"
+    python3 -m zipfile -e "$baseline_fmu" "$work/baseline"
+    library="$library:$work/baseline/binaries/linux64/SpineEjection.so"
+fi
 gcc -O3 -march=native -o "$work/harness" benches/fmu_harness.c -ldl
 # GUID, the input's and the solver's value references, then every output's.
 read -r -a args < <(python3 - "$work/fmu/modelDescription.xml" <<'EOF'
@@ -26,7 +44,7 @@ EOF
 # (best) speed of the machine.
 rounds=5
 for round in $(seq "$rounds"); do
-    "$work/harness" "$work/fmu/binaries/linux64/SpineEjection.so" "${args[@]}" > "$work/fmu.$round"
+    "$work/harness" "$library" "${args[@]}" > "$work/fmu.$round"
     python3 benches/support/numpy_newmark_step.py > "$work/numpy.$round"
 done
 python3 - "$work" "$rounds" <<'EOF'
@@ -34,20 +52,29 @@ import sys
 work, rounds = sys.argv[1], int(sys.argv[2])
 runs = [open(f"{work}/fmu.{r}").read().splitlines() for r in range(1, rounds + 1)]
 numpy = min(float(open(f"{work}/numpy.{r}").read()) for r in range(1, rounds + 1))
-best = {}
+LABEL = 58  # the harness's label column
+best, baseline = {}, {}
 for lines in runs:
     for line in lines[1:-1]:
-        label, ns, _ = line.rsplit(None, 2)
-        best[label] = min(best.get(label, float("inf")), float(ns))
+        label, numbers = line[:LABEL].strip(), line[LABEL:].split()
+        best[label] = min(best.get(label, float("inf")), float(numbers[0]))
+        if len(numbers) > 2:
+            baseline[label] = min(baseline.get(label, float("inf")), float(numbers[2]))
 product = next(iter(best.values()))
-print(f"{runs[0][0]}, best of {rounds} rounds")
+header = runs[0][0][:LABEL] + f"{'ns':>11} {'ratio':>8}"
+if baseline:
+    header += f" {'baseline':>10} {'/ base':>8}"
+print(f"{header}   (best of {rounds} rounds)")
 for label, ns in best.items():
-    print(f"{label:58s} {ns:10.1f} {ns / product:8.2f}")
+    row = f"{label:{LABEL}s} {ns:10.1f} {ns / product:8.2f}"
+    if baseline:
+        row += f" {baseline[label]:10.1f} {ns / baseline[label]:8.2f}"
+    print(row)
 print(runs[0][-1])
-print(f"{'numpy Newmark step (dense, same model)':58s} {numpy:10.1f}")
+print(f"{'numpy Newmark step (dense, same model)':{LABEL}s} {numpy:10.1f}")
 for label, ns in best.items():
     what, found, _ = label.partition(": SetReal + DoStep + GetReal of every output")
     if found:
-        print(f"{'numpy Newmark step / FMU ' + what + ' step with every output':58s} "
+        print(f"{'numpy Newmark step / FMU ' + what + ' step with every output':{LABEL}s} "
               f"{numpy / ns:10.1f}x")
 EOF
