@@ -152,14 +152,21 @@ static double clock_cost(void) {
     return total / STEPS;
 }
 
-/* The yardstick: y = A x with a dense 50x50 A stored by columns, as a sum of scaled columns
- * (the form the compiler vectorises without reassociating sums); time per product (s) over
- * 2,000 products. */
-static double matvec_time(void) {
-    enum { N = 50 };
-    static double a[N * N], x[N], y[N];
+/* A dense 50x50 A stored by columns, its columns padded to 56 rows (7 vectors of 8), and x. */
+enum { N = 50, PADDED_ROWS = 56 };
+static double a[N * N], a_padded[N * PADDED_ROWS], x[N], y[PADDED_ROWS];
+
+static void fill_matrix(void) {
     for (int i = 0; i < N * N; i++) a[i] = 1.0 / (1 + i % 97);
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < PADDED_ROWS; i++) a_padded[j * PADDED_ROWS + i] = i < N ? a[j * N + i] : 0;
     for (int i = 0; i < N; i++) x[i] = 1e-3 * i;
+}
+
+/* A yardstick: y = A x as a sum of scaled columns (the form the compiler vectorises without
+ * reassociating sums); time per product (s) over 2,000 products, each x taken from the last y
+ * (a stepper's products depend on each other so). */
+static double matvec_time(void) {
     double t0 = now();
     for (int k = 0; k < 2000; k++) {
         for (int i = 0; i < N; i++) y[i] = 0;
@@ -167,7 +174,30 @@ static double matvec_time(void) {
             const double xj = x[j];
             for (int i = 0; i < N; i++) y[i] += a[j * N + i] * xj;
         }
-        x[k % N] = y[(k + 7) % N] * 1e-3; /* keep the products dependent and alive */
+        x[k % N] = y[(k + 7) % N] * 1e-3;
+    }
+    return (now() - t0) / 2000;
+}
+
+/* The other yardstick, the fastest form this harness knows: the sums of all 50 rows held in 7
+ * registers of 8 doubles (the compiler's vector extension: zmm with AVX-512, pairs of ymm with
+ * AVX2) while the padded columns stream once. */
+typedef double Vector8 __attribute__((vector_size(64)));
+static double blocked_matvec_time(void) {
+    enum { BLOCKS = PADDED_ROWS / 8 };
+    double t0 = now();
+    for (int k = 0; k < 2000; k++) {
+        Vector8 sums[BLOCKS] = {{0}};
+        for (int j = 0; j < N; j++) {
+            const double *column = a_padded + j * PADDED_ROWS;
+            for (int b = 0; b < BLOCKS; b++) {
+                Vector8 rows;
+                __builtin_memcpy(&rows, column + 8 * b, sizeof rows);
+                sums[b] += rows * x[j];
+            }
+        }
+        __builtin_memcpy(y, sums, sizeof sums);
+        x[k % N] = y[(k + 7) % N] * 1e-3;
     }
     return (now() - t0) / 2000;
 }
@@ -215,14 +245,16 @@ int main(int argc, char **argv) {
     VR outputs[512];
     for (size_t i = 0; i < n; i++) outputs[i] = (VR)atoi(argv[5 + i]);
 
+    fill_matrix();
     Component instances[2];
     for (int l = 0; l < libraries; l++) {
         fmu = &fmus[l];
         instances[l] = start(guid, solver_vr, 1);
     }
-    enum { ROWS = 6, CLOCK = ROWS };
+    enum { ROWS = 7, CLOCK = ROWS };
     const char *what[ROWS] = {
-        "dense 50x50 matrix-vector product (C, -O3 -march=native)",
+        "dense 50x50 matrix-vector product, register-blocked (C)",
+        "dense 50x50 matrix-vector product, plain loop (C)",
         "exact: SetReal + DoStep + GetReal of every output",
         "exact: SetReal + DoStep",
         "newmark: SetReal + DoStep + GetReal of every output",
@@ -240,6 +272,7 @@ int main(int argc, char **argv) {
             fmu = &fmus[l];
             Component c = instances[l];
             double seconds[ROWS + 1] = {
+                blocked_matvec_time(),
                 matvec_time(),
                 step_time(c, input, outputs, n, solver_vr, 1),
                 step_time(c, input, outputs, 0, solver_vr, 1),
@@ -255,8 +288,8 @@ int main(int argc, char **argv) {
     for (int l = 0; l < libraries; l++) {
         fmu = &fmus[l];
         fmu->free_instance(instances[l]);
-        best[l][4] -= best[l][CLOCK];
         best[l][5] -= best[l][CLOCK];
+        best[l][6] -= best[l][CLOCK];
     }
     printf("%-58s %10s %8s", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
     printf(baseline ? " %10s %8s\n" : "\n", "baseline", "/ base");
@@ -266,6 +299,7 @@ int main(int argc, char **argv) {
             printf(" %10.1f %8.2f", best[1][i] * 1e9, best[0][i] / best[1][i]);
         printf("\n");
     }
-    printf("(%zu outputs; ratio: to the dense 50x50 product measured in this run)\n", n);
+    printf("(%zu outputs; ratio: to the register-blocked 50x50 product measured in this run;\n"
+           " C compiled with -O3 -march=native)\n", n);
     return 0;
 }
