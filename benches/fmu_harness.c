@@ -299,7 +299,7 @@ int main(int argc, char **argv) {
             printf(" %10.1f %8.2f", best[1][i] * 1e9, best[0][i] / best[1][i]);
         printf("\n");
     }
-    printf("(%zu outputs; ratio: to the register-blocked 50x50 product measured in this run;\n"
-           " C compiled with -O3 -march=native)\n", n);
+    printf("(%zu outputs; ratio: to the register-blocked product of this run; C at -O3 "
+           "-march=native)\n", n);
     return 0;
 }
