@@ -32,7 +32,6 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
 use crate::lanes::{LANES, Lanes, Real, each_index};
-use crate::limits::all_finite;
 use crate::lti::{Discretization, Invariants, SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::SpineModel;
 use crate::newmark::{Constants, NewmarkParameters, substep_count};
@@ -630,11 +629,7 @@ impl ModalLanes {
     /// Whether every lane's displacements and velocities are finite.
     pub fn all_finite(&self) -> bool {
         let point = &self.points[self.current];
-        point
-            .x
-            .iter()
-            .chain(&point.v)
-            .all(|lanes| all_finite(&lanes.0))
+        Lanes::all_finite(&point.x) & Lanes::all_finite(&point.v)
     }
 
     /// Displacements and velocities of every body in every lane, the pelvis included (0 on
