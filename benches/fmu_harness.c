@@ -103,10 +103,11 @@ static void restart(Component c) {
     check(fmu->enter_init(c), "enter");
 }
 
-/* Time per step (s) of one 0.5 s run: SetReal of the input and its derivative, DoStep, and
- * GetReal of `n` outputs (none when n is 0). */
+/* Time per step (s) of one 0.5 s run: SetReal of the input and, when `derivatives` is set, its
+ * derivative (else the input is held over each step, as an importer without input derivatives
+ * does), DoStep, and GetReal of `n` outputs (none when n is 0). */
 static double step_time(Component c, VR input, const VR *outputs, size_t n, VR solver_vr,
-                        int solver) {
+                        int solver, int derivatives) {
     static double values[512];
     const int order = 1;
     restart(c);
@@ -116,7 +117,7 @@ static double step_time(Component c, VR input, const VR *outputs, size_t n, VR s
     for (int k = 0; k < STEPS; k++) {
         double t = k * H, a = ramp(t), rate = (ramp(t + H) - a) / H;
         fmu->set_real(c, &input, 1, &a);
-        fmu->set_input_derivatives(c, &input, 1, &order, &rate);
+        if (derivatives) fmu->set_input_derivatives(c, &input, 1, &order, &rate);
         check(fmu->do_step(c, t, H, 1), "step");
         if (n) fmu->get_real(c, outputs, n, values);
     }
@@ -257,12 +258,13 @@ int main(int argc, char **argv) {
         fmu = &fmus[l];
         instances[l] = start(guids[l], solver_vr, 1);
     }
-    enum { ROWS = 7, CLOCK = ROWS };
+    enum { ROWS = 8, CLOCK = ROWS };
     const char *what[ROWS] = {
         "dense 50x50 matrix-vector product, register-blocked (C)",
         "dense 50x50 matrix-vector product, plain loop (C)",
         "exact: SetReal + DoStep + GetReal of every output",
         "exact: SetReal + DoStep",
+        "exact, input held (no derivatives): SetReal + DoStep",
         "newmark: SetReal + DoStep + GetReal of every output",
         "GetReal of one output, first after a step",
         "GetReal of one output, again",
@@ -280,9 +282,10 @@ int main(int argc, char **argv) {
             double seconds[ROWS + 1] = {
                 blocked_matvec_time(),
                 matvec_time(),
-                step_time(c, input, outputs, n, solver_vr, 1),
-                step_time(c, input, outputs, 0, solver_vr, 1),
-                step_time(c, input, outputs, n, solver_vr, 2),
+                step_time(c, input, outputs, n, solver_vr, 1, 1),
+                step_time(c, input, outputs, 0, solver_vr, 1, 1),
+                step_time(c, input, outputs, 0, solver_vr, 1, 0),
+                step_time(c, input, outputs, n, solver_vr, 2, 1),
                 one_output_time(c, input, outputs[n - 1], 1),
                 one_output_time(c, input, outputs[n - 1], 0),
                 clock_cost(),
@@ -294,8 +297,8 @@ int main(int argc, char **argv) {
     for (int l = 0; l < libraries; l++) {
         fmu = &fmus[l];
         fmu->free_instance(instances[l]);
-        best[l][5] -= best[l][CLOCK];
         best[l][6] -= best[l][CLOCK];
+        best[l][7] -= best[l][CLOCK];
     }
     printf("%-58s %10s %8s", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
     printf(baseline ? " %10s %8s\n" : "\n", "baseline", "/ base");

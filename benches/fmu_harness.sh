@@ -29,13 +29,20 @@ if [ $# -ge 1 ]; then
     library="$library:$work/baseline/binaries/linux64/SpineEjection.so"
 fi
 gcc -O3 -march=native -o "$work/harness" benches/fmu_harness.c -ldl
-# GUID, the input's and the solver's value references, then every output's.
-read -r -a args < <(python3 - "$work/fmu/modelDescription.xml" <<'EOF'
+# GUID, the input's and the solver's value references, then every Real output's (of those the
+# baseline declares too, when there is one: both builds read the same outputs).
+baseline_xml="$work/fmu/modelDescription.xml"
+if [ $# -ge 1 ]; then baseline_xml="$work/baseline/modelDescription.xml"; fi
+read -r -a args < <(python3 - "$work/fmu/modelDescription.xml" "$baseline_xml" <<'EOF'
 import sys, xml.etree.ElementTree as ET
+def real_outputs(path):
+    variables = ET.parse(path).getroot().find("ModelVariables")
+    return [v.get("valueReference") for v in variables
+            if v.get("causality") == "output" and v.find("Real") is not None]
 root = ET.parse(sys.argv[1]).getroot()
-variables = root.find("ModelVariables")
-vr = {v.get("name"): v.get("valueReference") for v in variables}
-outputs = [v.get("valueReference") for v in variables if v.get("causality") == "output"]
+vr = {v.get("name"): v.get("valueReference") for v in root.find("ModelVariables")}
+common = set(real_outputs(sys.argv[2]))
+outputs = [r for r in real_outputs(sys.argv[1]) if r in common]
 print(root.get("guid"), vr["seat_acceleration"], vr["solver"], *outputs)
 EOF
 )

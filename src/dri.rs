@@ -387,7 +387,7 @@ pub fn hermite_peak(t0: f64, s0: [f64; 2], t1: f64, s1: [f64; 2]) -> f64 {
         return dri_of(s0[0]).max(dri_of(s1[0]));
     }
     // DRI is δ times a positive constant, so the peak DRI is the DRI of the peak δ.
-    dri_of(crate::fracture::hermite_max(s0[0], s0[1], s1[0], s1[1], h))
+    dri_of(crate::hermite::hermite_max(s0[0], s0[1], s1[0], s1[1], h))
 }
 
 /// DRI of a deflection δ (m).

@@ -31,6 +31,7 @@ pub mod fmi2;
 #[deny(clippy::undocumented_unsafe_blocks)]
 pub mod fmi3;
 pub mod fracture;
+pub mod hermite;
 // Parts of the interface layer (its phase tables, the logger's categories) serve the FMI front
 // ends only; without them (the Python extension's build) they are unused, not dead.
 #[cfg_attr(not(feature = "fmi"), allow(dead_code))]
@@ -48,6 +49,7 @@ pub mod parameter;
 pub mod parameters;
 pub mod peaks;
 pub mod pulse;
+pub mod risk;
 pub mod simulation;
 pub mod study;
 pub mod subject;

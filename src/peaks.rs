@@ -9,13 +9,14 @@
 use macro_rules_attribute::apply;
 
 use crate::dri::{self, DriModel, dri_of};
-use crate::fracture::{LevelLoads, RiskPeak, level_loads, spinal_injury_probability};
+use crate::fracture::spinal_injury_probability;
 use crate::lanes::{LANES, Lanes, Real, each_index};
 use crate::modal::{ModalLanes, ModalState};
 use crate::outputs::{OutputsOf, chain_outputs_of, level_output};
 use crate::parameter::Parameter;
 use crate::pulse::{Piece, Sampling};
-use crate::simulation::{modal_states_inside, sample_count, track_risk};
+use crate::risk::{LevelLoads, LoadKernel, MAX_PIECES, RiskPeak, track_risk};
+use crate::simulation::{modal_states_inside, sample_count};
 use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
 use crate::{Cushion, Error, Outputs, Pulse, Quantity, Simulation};
 
@@ -127,26 +128,28 @@ fn runs_side_by_side(
     // The risks' running maxima, stepped lane by lane as a run alone steps them: from the
     // levels' loads at each piece's ends (those of the last piece's end kept for the next).
     let inverse = model.inverse_strengths();
+    let kernel = LoadKernel::new(subject, inverse);
     let n = model.dof();
     let lane_loads = |x: &[Lanes; BODY_COUNT], v: &[Lanes; BODY_COUNT], l: usize, u: f64| {
         let position: [f64; BODY_COUNT] = std::array::from_fn(|i| x[i].0[l]);
         let velocity: [f64; BODY_COUNT] = std::array::from_fn(|i| v[i].0[l]);
-        level_loads(subject, inverse, &position, &velocity, u, None)
-    };
-    let padded = |values: &[f64]| -> [f64; BODY_COUNT] {
-        std::array::from_fn(|i| values.get(i).copied().unwrap_or(0.0))
+        kernel.loads(&position[..n], &velocity[..n], u, None)
     };
     let mut risk = [RiskPeak {
         max: start.risk_max,
         level: start.risk_level,
     }; LANES];
     let mut last_loads: [Option<(u64, LevelLoads)>; LANES] = [None; LANES];
-    let mut between = Vec::with_capacity(crate::fracture::MAX_PIECES);
+    let mut between = Vec::with_capacity(MAX_PIECES);
     let lane_state = |x: &[Lanes; BODY_COUNT], v: &[Lanes; BODY_COUNT], l: usize| {
-        let x: Vec<f64> = (0..n).map(|i| x[i].0[l]).collect();
-        let v: Vec<f64> = (0..n).map(|i| v[i].0[l]).collect();
+        let x: [f64; BODY_COUNT] = std::array::from_fn(|i| x[i].0[l]);
+        let v: [f64; BODY_COUNT] = std::array::from_fn(|i| v[i].0[l]);
         (x, v)
     };
+    let padded = |values: &[f64]| -> [f64; BODY_COUNT] {
+        std::array::from_fn(|i| values.get(i).copied().unwrap_or(0.0))
+    };
+    let (start_x, start_v) = (padded(&start.x), padded(&start.v));
     let mut injury = [(start.dri_max, spinal_injury_probability(start.dri_max)); LANES];
     let mut alone = ModalState::zeros(n);
     let (mut max, mut min) = (
@@ -218,10 +221,10 @@ fn runs_side_by_side(
         }
         // The levels' loads at each lane's start, and its state, as a run alone takes them.
         let mut starts = [None; LANES];
-        let mut start_states: [(Vec<f64>, Vec<f64>); LANES] = Default::default();
+        let mut start_states = [([0.0; BODY_COUNT], [0.0; BODY_COUNT]); LANES];
         for l in 0..LANES {
             start_states[l] = if k == 0 {
-                (start.x.clone(), start.v.clone())
+                (start_x, start_v)
             } else {
                 let (x, v) = state.bodies();
                 lane_state(x, v, l)
@@ -229,14 +232,7 @@ fn runs_side_by_side(
             let u = pieces[l][0].start + g;
             starts[l] = Some(match last_loads[l] {
                 Some((bits, loads)) if bits == u.to_bits() => loads,
-                _ if k == 0 => level_loads(
-                    subject,
-                    inverse,
-                    &padded(&start.x),
-                    &padded(&start.v),
-                    u,
-                    None,
-                ),
+                _ if k == 0 => kernel.loads(&start.x, &start.v, u, None),
                 _ => {
                     let (x, v) = state.bodies();
                     lane_loads(x, v, l, u)
@@ -249,30 +245,16 @@ fn runs_side_by_side(
             let (q, qd) = state.lane_modes(l, n);
             modes.restore(&q, &qd, &mut alone);
             let mut from = starts[l].take().expect("set above");
-            let (mut x0, mut v0) = std::mem::take(&mut start_states[l]);
+            let (mut x0, mut v0) = start_states[l];
             let mut previous = last_loads[l].map(|(_, loads)| loads);
             for (p, piece) in split[l].iter().enumerate() {
                 // A later piece starts where the last ended, from its loads unless the input
                 // jumps there (as a run alone reuses them).
                 if p > 0 && piece.start.to_bits() != split[l][p - 1].end.to_bits() {
-                    from = level_loads(
-                        subject,
-                        inverse,
-                        &padded(&x0),
-                        &padded(&v0),
-                        piece.start,
-                        None,
-                    );
+                    from = kernel.loads(&x0[..n], &v0[..n], piece.start, None);
                 }
                 modes.advance(&mut alone, piece.h, piece.start, piece.end)?;
-                let to = level_loads(
-                    subject,
-                    inverse,
-                    &padded(alone.x()),
-                    &padded(alone.v()),
-                    piece.end,
-                    None,
-                );
+                let to = kernel.loads(alone.x(), alone.v(), piece.end, None);
                 track_risk(
                     &mut risk[l],
                     piece.h,
@@ -281,9 +263,9 @@ fn runs_side_by_side(
                     &mut between,
                     |pieces, inside| {
                         modal_states_inside(
-                            model,
+                            (model, &kernel),
                             modes,
-                            (&x0, &v0),
+                            (&x0[..n], &v0[..n]),
                             piece.h,
                             (piece.start, piece.end),
                             pieces,
@@ -293,7 +275,8 @@ fn runs_side_by_side(
                 );
                 previous = Some(to);
                 from = to;
-                (x0, v0) = (alone.x().to_vec(), alone.v().to_vec());
+                x0[..n].copy_from_slice(alone.x());
+                v0[..n].copy_from_slice(alone.v());
             }
             last_loads[l] = Some((split[l][split[l].len() - 1].end.to_bits(), from));
         }
@@ -314,9 +297,9 @@ fn runs_side_by_side(
                     &mut between,
                     |pieces, inside| {
                         modal_states_inside(
-                            model,
+                            (model, &kernel),
                             modes,
-                            (x0, v0),
+                            (&x0[..n], &v0[..n]),
                             h,
                             (u_start.0[l], u),
                             pieces,

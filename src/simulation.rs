@@ -5,7 +5,7 @@ use nalgebra::DVector;
 use crate::Error;
 use crate::contact::{self, ContactIntegrator, Regime};
 use crate::dri::DriModel;
-use crate::fracture::{LevelLoads, MAX_PIECES, RiskPeak, level_loads, spinal_injury_probability};
+use crate::fracture::spinal_injury_probability;
 use crate::lti::ExactIntegrator;
 use crate::modal::{ModalIntegrator, ModalState};
 use crate::model::SpineModel;
@@ -13,6 +13,7 @@ use crate::newmark::{NewmarkIntegrator, NewmarkParameters, substep_count};
 use crate::outputs::{OutputSlots, Outputs, Running};
 use crate::parameter::Parameter;
 use crate::pulse::{Pulse, Sampling};
+use crate::risk::{LevelLoads, LoadKernel, MAX_PIECES, RiskPeak, track_risk};
 use crate::subject::{BODY_COUNT, DISC_COUNT};
 
 /// How the spine's equations are integrated.
@@ -111,14 +112,18 @@ pub struct Simulation {
     integrator: Integrator,
     dri: DriModel,
     state: State,
-    /// The disc levels' loads at the end of the last step, under the excitation (its bits) they
-    /// were taken at: the next step's start when it continues from there.
-    level_loads: Option<(u64, LevelLoads)>,
+    /// The disc levels' loads at the ends of the last two steps, in place (no step copies them).
+    level_loads: [LevelLoads; 2],
+    /// Which of `level_loads` the last step ended on, and the excitation (its bits) they were
+    /// taken at: the next step's start when it continues from there (`None` after a state was
+    /// set).
+    last_loads: Option<(usize, u64)>,
     /// `DRI_max` and the injury probability at it, computed when `DRI_max` changes.
     injury: (f64, f64),
-    /// Scratch: the state at the start of a step.
-    start_x: Vec<f64>,
-    start_v: Vec<f64>,
+    /// The model's constants for the levels' loads.
+    kernel: LoadKernel,
+    /// Scratch: the levels' loads at the start of a step that does not continue from the last.
+    start_loads: LevelLoads,
     /// A copy of the integrator that takes the pieces of a step the risks' peak is located in:
     /// their step sizes are cached there, not beside the run's own.
     refiner: Box<Integrator>,
@@ -185,14 +190,16 @@ impl Simulation {
             }
         };
         let state = Self::initial_state(&model);
+        let kernel = LoadKernel::new(model.subject(), model.inverse_strengths());
         Ok(Self {
             model,
             dri: DriModel::default(),
             state,
-            level_loads: None,
+            level_loads: [LevelLoads::ZERO; 2],
+            last_loads: None,
             injury: (0.0, 0.0),
-            start_x: vec![0.0; n],
-            start_v: vec![0.0; n],
+            kernel,
+            start_loads: LevelLoads::ZERO,
             refiner: Box::new(integrator.clone()),
             inside: Vec::with_capacity(MAX_PIECES),
             prepared: 0.0,
@@ -244,27 +251,8 @@ impl Simulation {
     /// The disc levels' loads at (x, ẋ) under the excitation `u` (seat acceleration plus
     /// gravity).
     pub(crate) fn loads_at(model: &SpineModel, x: &[f64], v: &[f64], u: f64) -> LevelLoads {
-        let n = model.dof();
-        let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
-        position[..n].copy_from_slice(x);
-        velocity[..n].copy_from_slice(v);
-        let options = model.options();
-        let support = options.cushion.map(|c| {
-            let (delta, rate) = (-position[BODY_COUNT - 1], -velocity[BODY_COUNT - 1]);
-            if options.contact.is_linear() {
-                position[BODY_COUNT - 1] * -c.stiffness - velocity[BODY_COUNT - 1] * c.damping
-            } else {
-                contact::law_force(c, options.contact, delta, rate)
-            }
-        });
-        level_loads(
-            model.subject(),
-            model.inverse_strengths(),
-            &position,
-            &velocity,
-            u,
-            support,
-        )
+        let kernel = LoadKernel::new(model.subject(), model.inverse_strengths());
+        loads_of(model, &kernel, x, v, u)
     }
 
     /// The model being simulated.
@@ -401,7 +389,7 @@ impl Simulation {
         if let Integrator::Modal { continuable, .. } = &mut self.integrator {
             *continuable = false;
         }
-        self.level_loads = None;
+        self.last_loads = None;
     }
 
     /// Advances by `h` with the seat acceleration going linearly from `a_start` to `a_end`.
@@ -455,18 +443,8 @@ impl Simulation {
         }
         let g = self.model.options().gravity;
         let n = self.model.dof();
-        // The levels' loads at the start: those the last step ended on, if it was the last
-        // thing to change the state and the input has not jumped since.
         let u_start = a_start + g;
-        let previous = self.level_loads.map(|(_, loads)| loads);
-        let start_loads = match self.level_loads {
-            Some((u, loads)) if u == u_start.to_bits() => loads,
-            _ => Self::loads_at(&self.model, &self.state.x, &self.state.v, u_start),
-        };
-        self.level_loads = None;
         let state = &mut self.state;
-        self.start_x.copy_from_slice(&state.x);
-        self.start_v.copy_from_slice(&state.v);
         let start_regime = state.regime;
         let mut regime = state.regime;
         match &mut self.integrator {
@@ -520,7 +498,9 @@ impl Simulation {
                 "the step would give a non-finite DRI state".into(),
             ));
         }
+        self.track_risk(h, u_start, a_end + g, start_regime);
         // Commit: the spine's new state sits in the integrator until here.
+        let state = &mut self.state;
         match &mut self.integrator {
             Integrator::Modal {
                 state: modal,
@@ -548,32 +528,73 @@ impl Simulation {
         state.dri = dri;
         state.dri_max = state.dri_max.max(peak);
         state.time = time;
-        // The risks' peak inside the step, from the levels' loads at its ends.
-        let u_end = a_end + g;
-        let end_loads = Self::loads_at(&self.model, &state.x, &state.v, u_end);
+        if self.injury.0.to_bits() != state.dri_max.to_bits() {
+            self.injury = (state.dri_max, spinal_injury_probability(state.dri_max));
+        }
+        Ok(())
+    }
+
+    /// Raises the risks' running peak over the step of `h` the integrator has taken from the
+    /// state (not yet committed) under the excitation linear from `u_start` to `u_end`, from the
+    /// levels' loads at its ends (those at its start kept from the last step when it ended
+    /// where this one starts), and keeps the loads at its end for the next.
+    fn track_risk(&mut self, h: f64, u_start: f64, u_end: f64, start_regime: Regime) {
+        let n = self.model.dof();
+        let end = self.last_loads.map_or(0, |(last, _)| 1 - last);
+        let [first, second] = &mut self.level_loads;
+        let (end_loads, last) = if end == 0 {
+            (first, &*second)
+        } else {
+            (second, &*first)
+        };
+        let (model, kernel, state) = (&self.model, &self.kernel, &self.state);
+        match &self.integrator {
+            Integrator::Modal { state: modal, .. } => {
+                let (x, v) = modal.bodies();
+                let below = support(model, x[n - 1], v[n - 1]);
+                kernel.loads_into(x, v, u_end, below, end_loads);
+            }
+            Integrator::Dense { state: s, .. } => {
+                let (x, v) = s.as_slice().split_at(n);
+                *end_loads = loads_of(model, kernel, x, v, u_end);
+            }
+            Integrator::Newmark { integrator, .. } => {
+                *end_loads = loads_of(model, kernel, integrator.x(), integrator.v(), u_end);
+            }
+            Integrator::Contact { x, v, .. } => {
+                *end_loads = loads_of(model, kernel, x, v, u_end);
+            }
+        }
+        let previous = self.last_loads.map(|_| last);
+        let start_loads = match self.last_loads {
+            Some((_, u)) if u == u_start.to_bits() => last,
+            _ => {
+                self.start_loads = loads_of(model, kernel, &state.x, &state.v, u_start);
+                &self.start_loads
+            }
+        };
         let mut risk = RiskPeak {
             max: state.risk_max,
             level: state.risk_level,
         };
         if !crate::lti::same_step(self.prepared, h) {
-            // One piece from rest, for its propagator; a failure shows when a step needs it.
-            let piece = h / RiskPeak::pieces(h) as f64;
-            let _ = prepare_piece(&self.model, &mut self.refiner, piece);
+            // One piece from rest, for its propagator (so that no later step of this size
+            // allocates); a failure shows when a step needs it.
+            let _ = prepare_piece(model, &mut self.refiner, h / RiskPeak::pieces(h) as f64);
             self.prepared = h;
         }
-        let (model, refiner) = (&self.model, &mut self.refiner);
-        let (start_x, start_v) = (&self.start_x, &self.start_v);
+        let refiner = &mut self.refiner;
         track_risk(
             &mut risk,
             h,
-            (&start_loads, &end_loads),
-            previous.as_ref(),
+            (start_loads, end_loads),
+            previous,
             &mut self.inside,
             |pieces, inside| {
                 states_inside(
-                    model,
+                    (model, kernel),
                     refiner,
-                    (start_x, start_v, start_regime),
+                    (&state.x, &state.v, start_regime),
                     h,
                     (u_start, u_end),
                     pieces,
@@ -581,13 +602,8 @@ impl Simulation {
                 )
             },
         );
-        let state = &mut self.state;
-        (state.risk_max, state.risk_level) = (risk.max, risk.level);
-        self.level_loads = Some((u_end.to_bits(), end_loads));
-        if self.injury.0.to_bits() != state.dri_max.to_bits() {
-            self.injury = (state.dri_max, spinal_injury_probability(state.dri_max));
-        }
-        Ok(())
+        (self.state.risk_max, self.state.risk_level) = (risk.max, risk.level);
+        self.last_loads = Some((end, u_end.to_bits()));
     }
 
     /// How many step sizes have a discretisation cached (0 for Newmark on the chain, which keeps
@@ -639,37 +655,29 @@ impl Simulation {
     }
 }
 
-/// Raises `risk` to the peak of the levels' risks over a step of `h` under the excitation
-/// linear from `u.0` to `u.1`, from the levels' `loads` at its ends: on their interpolant over
-/// the whole step, or over the pieces `inside(pieces)` gives the loads between when the step
-/// needs states inside ([`RiskPeak::needs_states_inside`]; a piece that cannot be taken leaves
-/// the whole step's interpolant). `previous` are the loads the last step ended on; `between`
-/// is scratch for the loads inside.
-pub(crate) fn track_risk(
-    risk: &mut RiskPeak,
-    h: f64,
-    loads: (&LevelLoads, &LevelLoads),
-    previous: Option<&LevelLoads>,
-    between: &mut Vec<LevelLoads>,
-    inside: impl FnOnce(usize, &mut Vec<LevelLoads>) -> Result<(), Error>,
-) {
-    let (start, end) = loads;
-    between.clear();
-    if risk.needs_states_inside(h, start, end, previous)
-        && inside(RiskPeak::pieces(h), between).is_err()
-    {
-        between.clear();
-    }
-    if between.is_empty() {
-        risk.advance(h, start, end);
-    } else {
-        let piece = h / (between.len() + 1) as f64;
-        let mut from = start;
-        for loads in between.iter().chain([end]) {
-            risk.advance(piece, from, loads);
-            from = loads;
+/// The levels' loads of `model` (its constants in `kernel`) at (x, ẋ) under the excitation
+/// `u`, with the cushion's force on the pelvis.
+pub(crate) fn loads_of(
+    model: &SpineModel,
+    kernel: &LoadKernel,
+    x: &[f64],
+    v: &[f64],
+    u: f64,
+) -> LevelLoads {
+    kernel.loads(x, v, u, support(model, x[x.len() - 1], v[v.len() - 1]))
+}
+
+/// The cushion's force on the pelvis of `model` at its displacement `x` and velocity `v`
+/// relative to the seat (`None` on the rigid seat).
+fn support(model: &SpineModel, x: f64, v: f64) -> Option<f64> {
+    let options = model.options();
+    options.cushion.map(|c| {
+        if options.contact.is_linear() {
+            x * -c.stiffness - v * c.damping
+        } else {
+            contact::law_force(c, options.contact, -x, -v)
         }
-    }
+    })
 }
 
 /// Takes one step of `piece` from rest on `integrator`, so that its propagator is cached.
@@ -696,7 +704,7 @@ fn prepare_piece(model: &SpineModel, integrator: &mut Integrator, piece: f64) ->
 
 /// [`states_inside`] on the modes.
 pub(crate) fn modal_states_inside(
-    model: &SpineModel,
+    (model, kernel): (&SpineModel, &LoadKernel),
     integrator: &mut ModalIntegrator,
     start: (&[f64], &[f64]),
     h: f64,
@@ -710,7 +718,7 @@ pub(crate) fn modal_states_inside(
     integrator.project(start.0, start.1, &mut s);
     for k in 1..pieces {
         integrator.advance(&mut s, piece, u_at(k - 1), u_at(k))?;
-        loads.push(Simulation::loads_at(model, s.x(), s.v(), u_at(k)));
+        loads.push(loads_of(model, kernel, s.x(), s.v(), u_at(k)));
     }
     Ok(())
 }
@@ -720,7 +728,7 @@ pub(crate) fn modal_states_inside(
 /// the simulation's own integrator from the state the last ended on (none for Newmark, whose
 /// chain integrator holds the step's result until the commit).
 fn states_inside(
-    model: &SpineModel,
+    (model, kernel): (&SpineModel, &LoadKernel),
     integrator: &mut Integrator,
     start: (&[f64], &[f64], Regime),
     h: f64,
@@ -733,7 +741,15 @@ fn states_inside(
     let u_at = |k: usize| u.0 + (u.1 - u.0) * (k as f64 / pieces as f64);
     match integrator {
         Integrator::Modal { integrator, .. } => {
-            return modal_states_inside(model, integrator, (start.0, start.1), h, u, pieces, loads);
+            return modal_states_inside(
+                (model, kernel),
+                integrator,
+                (start.0, start.1),
+                h,
+                u,
+                pieces,
+                loads,
+            );
         }
         Integrator::Dense { integrator, .. } => {
             let mut s = DVector::zeros(2 * n);
@@ -741,20 +757,15 @@ fn states_inside(
             s.rows_mut(n, n).copy_from_slice(start.1);
             for k in 1..pieces {
                 integrator.advance(&mut s, piece, u_at(k - 1), u_at(k))?;
-                let (x, v) = (s.rows(0, n), s.rows(n, n));
-                loads.push(Simulation::loads_at(
-                    model,
-                    x.as_slice(),
-                    v.as_slice(),
-                    u_at(k),
-                ));
+                let (x, v) = s.as_slice().split_at(n);
+                loads.push(loads_of(model, kernel, x, v, u_at(k)));
             }
         }
         Integrator::Contact { integrator, .. } => {
             let (mut x, mut v, mut regime) = (start.0.to_vec(), start.1.to_vec(), start.2);
             for k in 1..pieces {
                 integrator.advance(&mut x, &mut v, &mut regime, piece, u_at(k - 1), u_at(k))?;
-                loads.push(Simulation::loads_at(model, &x, &v, u_at(k)));
+                loads.push(loads_of(model, kernel, &x, &v, u_at(k)));
             }
         }
         Integrator::Newmark { .. } => {}

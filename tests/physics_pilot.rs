@@ -382,3 +382,63 @@ fn the_injury_probability_is_the_curve_at_dri_max() {
     let got = last.get(Quantity::DriInjuryProbability);
     assert!((got - expected).abs() <= 1e-12, "{got:?} vs {expected:?}");
 }
+
+/// The peak of the risks over a run of `model` that holds the seat acceleration of `pulse` at
+/// its value at the start of each step of `h` (as an importer without input derivatives does),
+/// sampled every `h / substeps`: the reference for `risk_max` under such an input.
+fn held_input_peaks(model: &SpineModel, pulse: &Pulse, stop: f64, h: f64, substeps: usize) -> f64 {
+    let mut sim = Simulation::new(model.clone(), Solver::Exact).unwrap();
+    let piece = h / substeps as f64;
+    let mut peak = 0.0f64;
+    for k in 0..(stop / h).round() as usize {
+        let a = pulse.right_value(k as f64 * h);
+        for _ in 0..substeps {
+            sim.advance_continuing(piece, a, a).unwrap();
+            let o = sim.outputs(a);
+            peak = o.risk.iter().fold(peak, |p, r| p.max(*r));
+        }
+    }
+    peak
+}
+
+#[test]
+fn risk_max_under_a_held_input_is_the_peak_of_the_same_input_sampled_finely() {
+    let cases = [
+        (
+            "rigid seat, paper's ramp",
+            model(None, ContactLaw::default(), 1.0),
+            Pulse::ramp(2.0, 0.25).unwrap(),
+            0.3,
+        ),
+        (
+            "linear cushion, catapult",
+            model(Some(Cushion::VAN_TOEN_MEAN), ContactLaw::default(), 1.0),
+            catapult(),
+            0.3,
+        ),
+        (
+            "separation and bottoming, catapult",
+            model(Some(soft()), full_law(), 1.0),
+            catapult(),
+            0.3,
+        ),
+    ];
+    for (name, model, pulse, stop) in cases {
+        for h in [1e-3, 4e-3] {
+            // Sampled every 2 µs: within a few 10⁻⁹ of the peak; the cubic over each step alone
+            // misses it by 3·10⁻⁴ on the rigid seat, where the transient after each jump is.
+            let reference = held_input_peaks(&model, &pulse, stop, h, (h / 2e-6).round() as usize);
+            let mut sim = Simulation::new(model.clone(), Solver::Exact).unwrap();
+            for k in 0..(stop / h).round() as usize {
+                let a = pulse.right_value(k as f64 * h);
+                sim.advance_continuing(h, a, a).unwrap();
+            }
+            let error = (sim.state().risk_max - reference) / reference;
+            assert!(
+                error.abs() <= 1e-7,
+                "{name}, h = {h:?}: risk_max {:?}, reference {reference:?}",
+                sim.state().risk_max
+            );
+        }
+    }
+}

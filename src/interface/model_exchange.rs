@@ -3,8 +3,8 @@
 //! derivatives (and Co-Simulation's output derivatives) from the model's linear structure.
 
 use crate::dri::{dri_derivative, hermite_peak};
-use crate::fracture::RiskPeak;
 use crate::outputs::{Outputs, Quantity};
+use crate::risk::RiskPeak;
 use crate::simulation::{Simulation, State};
 
 use super::description::NUMBER_OF_EVENT_INDICATORS;
