@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SpineEjection"
-  guid="{4109c798-ff56-c0f0-6b5a-6a49b5c33427}"
+  guid="{4879e518-6041-4502-6148-4e375f364b8a}"
   description="Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan and Shankar): head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat acceleration"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -1130,11 +1130,11 @@
       <Real declaredType="Mass" unit="kg" min="40.0" max="150.0" start="77.7"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="cushion.separation" valueReference="253" description="Cushion contact: the cushion only pushes, so the occupant leaves it when its force k*delta + c*delta_dot would pull, and lands again (used with cushion = true; Co-Simulation with the exact solver)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cushion.separation" valueReference="253" description="Cushion contact: the cushion only pushes, so the occupant leaves it when its force k*delta + c*delta_dot would pull, and lands again (used with cushion = true; Co-Simulation locates lift-off and landing inside the step, Model Exchange reports them as state events; the Newmark solver refuses it)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="cushion.bottoming" valueReference="254" description="Cushion bottoming: past a compression of cushion.bottom_out the stiffness cushion.k_bottom is added (used with cushion = true; Co-Simulation with the exact solver)" causality="parameter" variability="fixed">
+    <ScalarVariable name="cushion.bottoming" valueReference="254" description="Cushion bottoming: past a compression of cushion.bottom_out the stiffness cushion.k_bottom is added (used with cushion = true; Co-Simulation locates bottoming inside the step, Model Exchange reports it as a state event; the Newmark solver refuses it)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 255 -->

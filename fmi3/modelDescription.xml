@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="SpineEjection"
-  instantiationToken="{4109c798-ff56-c0f0-6b5a-6a49b5c33427}"
+  instantiationToken="{4879e518-6041-4502-6148-4e375f364b8a}"
   description="Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan and Shankar): head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat acceleration"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -350,8 +350,8 @@
     <Float64 name="der(DRI.x)" valueReference="249" description="Time derivative of DRI.x" causality="local" variability="continuous" initial="calculated" declaredType="Velocity" derivative="195"/>
     <Float64 name="der(DRI.v)" valueReference="250" description="Time derivative of DRI.v" causality="local" variability="continuous" initial="calculated" declaredType="Acceleration" derivative="196"/>
     <Float64 name="occupant.mass" valueReference="252" description="Whole-body mass of the occupant (kg); at initialization the reference subject (&lt;body&gt;.m, &lt;disc&gt;.k, alpha, beta: a person of 77.7 kg, the paper's subject as a 50th-percentile male) is scaled to it with lambda = (occupant.mass/77.7)^(1/3): masses by lambda^3, stiffnesses and beta by lambda, alpha by 1/lambda (Hybrid III scaling; 49.1 kg is the 5th-percentile female, 101.3 kg the 95th-percentile male). The start value leaves the reference values unchanged." causality="parameter" variability="fixed" declaredType="Mass" min="40.0" max="150.0" start="77.7"/>
-    <Boolean name="cushion.separation" valueReference="253" description="Cushion contact: the cushion only pushes, so the occupant leaves it when its force k*delta + c*delta_dot would pull, and lands again (used with cushion = true; Co-Simulation with the exact solver)" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="cushion.bottoming" valueReference="254" description="Cushion bottoming: past a compression of cushion.bottom_out the stiffness cushion.k_bottom is added (used with cushion = true; Co-Simulation with the exact solver)" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="cushion.separation" valueReference="253" description="Cushion contact: the cushion only pushes, so the occupant leaves it when its force k*delta + c*delta_dot would pull, and lands again (used with cushion = true; Co-Simulation locates lift-off and landing inside the step, Model Exchange reports them as state events; the Newmark solver refuses it)" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="cushion.bottoming" valueReference="254" description="Cushion bottoming: past a compression of cushion.bottom_out the stiffness cushion.k_bottom is added (used with cushion = true; Co-Simulation locates bottoming inside the step, Model Exchange reports it as a state event; the Newmark solver refuses it)" causality="parameter" variability="fixed" start="false"/>
     <Float64 name="cushion.bottom_out" valueReference="255" description="Cushion compression past which it bottoms out (m), used with cushion.bottoming" causality="parameter" variability="fixed" declaredType="Compression" min="0.001" max="0.2" start="0.03"/>
     <Float64 name="cushion.k_bottom" valueReference="256" description="Stiffness added to the cushion past cushion.bottom_out (N/m), used with cushion.bottoming" causality="parameter" variability="fixed" declaredType="Stiffness" min="1000.0" max="1000000000.0" start="1000000.0"/>
     <Float64 name="cushion.force" valueReference="257" description="Force of the seat cushion on the pelvis, positive pushing up (N): k*delta + c*rate [+ k_bottom*(delta - bottom_out) beyond bottom_out], 0 once the pelvis leaves the cushion with cushion.separation; 0 when cushion = false" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>

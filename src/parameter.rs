@@ -399,15 +399,17 @@ impl Parameter {
                 Value::Boolean(false),
                 "Cushion contact: the cushion only pushes, so the occupant leaves it when its \
                  force k*delta + c*delta_dot would pull, and lands again (used with cushion = \
-                 true; Co-Simulation with the exact solver)"
+                 true; Co-Simulation locates lift-off and landing inside the step, Model \
+                 Exchange reports them as state events; the Newmark solver refuses it)"
                     .into(),
             ),
             Parameter::CushionBottoming => (
                 None,
                 Value::Boolean(false),
                 "Cushion bottoming: past a compression of cushion.bottom_out the stiffness \
-                 cushion.k_bottom is added (used with cushion = true; Co-Simulation with the \
-                 exact solver)"
+                 cushion.k_bottom is added (used with cushion = true; Co-Simulation locates \
+                 bottoming inside the step, Model Exchange reports it as a state event; the \
+                 Newmark solver refuses it)"
                     .into(),
             ),
             Parameter::CushionBottomOut => (

@@ -11,8 +11,8 @@ use fmi_support::*;
 use spine_ejection::fmi2::interface::{GUID, VARIABLES, by_name};
 use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::{
-    fmi3DoStep, fmi3Float64, fmi3GetEventIndicators, fmi3GetInt32, fmi3GetNumberOfEventIndicators,
-    fmi3OK, fmi3SetBoolean, fmi3Status, fmi3ValueReference,
+    fmi3Discard, fmi3DoStep, fmi3Float64, fmi3GetEventIndicators, fmi3GetInt32,
+    fmi3GetNumberOfEventIndicators, fmi3OK, fmi3SetBoolean, fmi3Status, fmi3ValueReference,
 };
 use spine_ejection::parameter::{Parameter, Value};
 use spine_ejection::parameters::Parameters;
@@ -410,4 +410,353 @@ fn fmi3_model_exchange_declares_and_returns_the_event_indicators() {
     .map(|n| vr(n))
     .collect();
     assert_eq!(fmu.get(&vrs), z);
+}
+
+// ------------------------------------------------------------------------------------------
+// A step the contact would switch in too often: Discard, through both C ABIs.
+
+/// Settings that make the contact chatter, every value inside its declared range: the
+/// cushion with separation and bottoming (default k, bottom_out and k_bottom) but no damping
+/// anywhere (`cushion.c`, `alpha` and `beta` at 0, the low ends of their ranges) and 10 g of
+/// gravity (`gravity` = 98.1, near the top of its range), so that once kicked the pelvis keeps
+/// bouncing: it lands, bottoms out, comes back up and leaves the cushion over and over.
+const CHATTER: [(&str, Value); 7] = [
+    ("cushion", Value::Boolean(true)),
+    ("cushion.separation", Value::Boolean(true)),
+    ("cushion.bottoming", Value::Boolean(true)),
+    ("cushion.c", Value::Real(0.0)),
+    ("alpha", Value::Real(0.0)),
+    ("beta", Value::Real(0.0)),
+    ("gravity", Value::Real(98.1)),
+];
+
+/// The kick: 20 g for 50 ms, then 10 g for 10 ms (to [`KICK`] s), then no seat acceleration.
+const KICK: f64 = 0.06;
+const KICK_ACCELERATION: f64 = 20.0 * 9.80665;
+/// The long step the contact switches in more than `contact::MAX_SWITCHES` times.
+const LONG: f64 = 1.0;
+/// The shorter steps that cover the same interval.
+const SHORT: f64 = 1e-3;
+
+fn all_reals() -> Vec<fmi2ValueReference> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.kind == spine_ejection::fmi2::interface::Kind::Real)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
+fn set_chatter_fmi2(fmu: &Fmu) {
+    for (name, value) in CHATTER {
+        let status = match value {
+            Value::Boolean(b) => fmu.set_boolean(name, b),
+            Value::Real(x) => fmu.set_real(name, x),
+            Value::Integer(i) => fmu.set_integer(name, i),
+        };
+        assert_eq!(status, fmi2OK, "{name}: {:?}", fmu.errors());
+    }
+}
+
+fn set_chatter_fmi3(fmu: &Fmu3) {
+    for (name, value) in CHATTER {
+        let vr: fmi3ValueReference = vr(name);
+        let status: fmi3Status = match value {
+            Value::Boolean(b) => unsafe { fmi3SetBoolean(fmu.instance, &vr, 1, &b, 1) },
+            Value::Real(x) => fmu.set(vr, x),
+            Value::Integer(_) => unreachable!(),
+        };
+        assert_eq!(status, fmi3OK, "{name}: {:?}", fmu.errors());
+    }
+}
+
+/// How often the contact switched over a run sampled at the end of each step (lift-off or
+/// landing: the cushion force becomes or stops being 0; bottoming: the compression crosses
+/// `cushion.bottom_out`). Sampled, it counts at most the switches there were.
+fn sampled_switches(rows: &[Vec<f64>]) -> usize {
+    let all = all_reals();
+    let at = |name: &str| all.iter().position(|&r| r == vr(name)).unwrap();
+    let (force, compression) = (at("cushion.force"), at("cushion.compression"));
+    let bottom_out = at("cushion.bottom_out");
+    let regime = |row: &Vec<f64>| (row[force] > 0.0, row[compression] > row[bottom_out]);
+    rows.windows(2)
+        .map(|w| {
+            let (a, b) = (regime(&w[0]), regime(&w[1]));
+            usize::from(a.0 != b.0) + usize::from(a.1 != b.1)
+        })
+        .sum()
+}
+
+/// FMI 2.0: a step of 1 s in which the contact would switch more than 16 times returns
+/// fmi2Discard (FMI 2.0 section 4.2.2: "the slave computed successfully only a subinterval of
+/// the communication step", here none of it) with the reason logged under that status; every
+/// value is the one before the step; the status functions of section 4.2.3 answer as the
+/// standard has it (fmi2LastSuccessfulTime: the end of the last completed step; fmi2Terminated:
+/// false; fmi2DoStepStatus, only for an asynchronous step, Discard: not retrievable); the
+/// step is redone, as section 4.2.2 describes, by fmi2SetFMUstate to the state recorded before
+/// it and shorter steps, which succeed and equal, bit for bit, a run that never discarded.
+#[test]
+fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
+    let all = all_reals();
+    let kicked = || {
+        let fmu = Fmu::new(false);
+        set_chatter_fmi2(&fmu);
+        fmu.initialize();
+        assert_eq!(fmu.set_real("seat_acceleration", KICK_ACCELERATION), fmi2OK);
+        assert_eq!(fmu.do_step(0.0, 0.05), fmi2OK, "{:?}", fmu.errors());
+        assert_eq!(
+            fmu.set_real("seat_acceleration", KICK_ACCELERATION / 2.0),
+            fmi2OK
+        );
+        assert_eq!(fmu.do_step(0.05, KICK - 0.05), fmi2OK, "{:?}", fmu.errors());
+        assert_eq!(fmu.set_real("seat_acceleration", 0.0), fmi2OK);
+        fmu
+    };
+    let short_steps = |fmu: &Fmu| {
+        let mut rows = vec![fmu.get_reals(&all)];
+        for k in 0..(LONG / SHORT).round() as usize {
+            let t = KICK + k as f64 * SHORT;
+            assert_eq!(fmu.do_step(t, SHORT), fmi2OK, "at {t}: {:?}", fmu.errors());
+            rows.push(fmu.get_reals(&all));
+        }
+        rows
+    };
+
+    // The run that never discarded: the contact does switch more than 16 times in that second.
+    let never = short_steps(&kicked());
+    let switches = sampled_switches(&never);
+    assert!(
+        switches > spine_ejection::contact::MAX_SWITCHES,
+        "only {switches} switches in the second after the kick: no chattering to discard"
+    );
+
+    let fmu = kicked();
+    let before = fmu.get_reals(&all);
+    let level_before = get_integer(&fmu, "risk_level");
+    let state = fmu.get_state();
+    fmu.clear_messages();
+    assert_eq!(fmu.do_step(KICK, LONG), fmi2Discard, "{:?}", fmu.messages());
+    let messages = fmu.messages();
+    assert_eq!(messages.len(), 1, "{messages:?}");
+    let reason = &messages[0];
+    assert_eq!(reason.status, fmi2Discard, "{reason:?}");
+    for needle in [
+        "fmi2DoStep",
+        "discarded",
+        &format!(
+            "switches more than {} times",
+            spine_ejection::contact::MAX_SWITCHES
+        ),
+        "take shorter steps",
+    ] {
+        assert!(reason.text.contains(needle), "{needle:?} in {reason:?}");
+    }
+    // Nothing moved: every Real (states, outputs, DRI_max, risk_max) and the level.
+    let after = fmu.get_reals(&all);
+    for ((b, a), &r) in before.iter().zip(&after).zip(&all) {
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "{} {a:?} after the discarded step, {b:?} before",
+            VARIABLES[r as usize].name
+        );
+    }
+    assert_eq!(get_integer(&fmu, "risk_level"), level_before);
+
+    // Section 4.2.3's status functions after the Discard.
+    let mut last = f64::NAN;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut last) },
+        fmi2OK
+    );
+    assert_eq!(last, KICK, "the end of the last completed step");
+    let mut terminated = fmi2True;
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut terminated) },
+        fmi2OK
+    );
+    assert_eq!(terminated, fmi2False, "the FMU does not ask to end the run");
+    let mut step_status = fmi2OK;
+    assert_eq!(
+        unsafe { fmi2GetStatus(fmu.c, fmi2DoStepStatus, &mut step_status) },
+        fmi2Discard,
+        "no asynchronous step: nothing to retrieve"
+    );
+    // In stepFailed fmi2DoStep is not allowed (the table of section 4.2.4): the step is redone
+    // from the recorded state.
+    assert_eq!(fmu.set_state(state), fmi2OK, "{:?}", fmu.errors());
+    assert_eq!(fmu.get_reals(&all), before);
+    assert_eq!(fmu.set_real("seat_acceleration", 0.0), fmi2OK);
+    let redone = short_steps(&fmu);
+    assert_eq!(redone.len(), never.len());
+    for (k, (r, n)) in redone.iter().zip(&never).enumerate() {
+        for ((x, y), &v) in r.iter().zip(n).zip(&all) {
+            assert_eq!(
+                x.to_bits(),
+                y.to_bits(),
+                "step {k}: {} is {x:?}, the run that never discarded has {y:?}",
+                VARIABLES[v as usize].name
+            );
+        }
+    }
+    assert!(redone.iter().flatten().all(|v| v.is_finite()));
+    fmu.free_state(state);
+    fmu.assert_messages_well_formed();
+}
+
+/// FMI 3.0: fmi3DoStep returns fmi3Discard for the same step. FMI 3.0.2 section 4.2.1 (State:
+/// Step Mode, fmi3DoStep, `earlyReturn`): "the function can return with fmi3Discard, if the FMU
+/// is in the same state as before the call, i.e. the output argument values are undefined, but
+/// the computation may continue"; `earlyReturn = fmi3True` "must not be used to signal that
+/// the requested step was not completed due to an error". So the instance stays in Step Mode,
+/// every value is the one before the call, and the importer goes on from there with shorter
+/// steps, without fmi3SetFMUState, to the run that never discarded, bit for bit. The output
+/// arguments are undefined under Discard; this FMU writes earlyReturn = false and
+/// lastSuccessfulTime = the time before the step, which the test also checks.
+#[test]
+fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
+    let all = all_reals();
+    let kicked = || {
+        let fmu = Fmu3::new(false);
+        set_chatter_fmi3(&fmu);
+        fmu.initialize();
+        assert_eq!(fmu.set(vr("seat_acceleration"), KICK_ACCELERATION), fmi3OK);
+        assert_eq!(fmu.step(0.0, 0.05).0, fmi3OK, "{:?}", fmu.errors());
+        assert_eq!(
+            fmu.set(vr("seat_acceleration"), KICK_ACCELERATION / 2.0),
+            fmi3OK
+        );
+        let (status, last) = fmu.step(0.05, KICK - 0.05);
+        assert_eq!((status, last), (fmi3OK, KICK), "{:?}", fmu.errors());
+        assert_eq!(fmu.set(vr("seat_acceleration"), 0.0), fmi3OK);
+        fmu
+    };
+    let short_steps = |fmu: &Fmu3| {
+        let mut rows = vec![fmu.get(&all)];
+        for k in 0..(LONG / SHORT).round() as usize {
+            let t = KICK + k as f64 * SHORT;
+            let (status, _) = fmu.step(t, SHORT);
+            assert_eq!(status, fmi3OK, "at {t}: {:?}", fmu.errors());
+            rows.push(fmu.get(&all));
+        }
+        rows
+    };
+    let never = short_steps(&kicked());
+    assert!(sampled_switches(&never) > spine_ejection::contact::MAX_SWITCHES);
+
+    let fmu = kicked();
+    let before = fmu.get(&all);
+    fmu.clear_messages();
+    let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+    let status = unsafe {
+        fmi3DoStep(
+            fmu.instance,
+            KICK,
+            LONG,
+            false,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
+    };
+    assert_eq!(status, fmi3Discard, "{:?}", fmu.messages());
+    assert!(!early, "earlyReturn must not signal a step not completed");
+    assert!(!event && !terminate);
+    assert_eq!(last, KICK);
+    let messages = fmu.messages();
+    assert_eq!(messages.len(), 1, "{messages:?}");
+    assert_eq!(messages[0].status, fmi3Discard);
+    assert!(
+        messages[0].text.contains("switches more than 16 times")
+            && messages[0].text.contains("take shorter steps"),
+        "{:?}",
+        messages[0]
+    );
+    let after = fmu.get(&all);
+    for ((b, a), &r) in before.iter().zip(&after).zip(&all) {
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "{} {a:?} after the discarded step, {b:?} before",
+            VARIABLES[r as usize].name
+        );
+    }
+    // Still in Step Mode: the same interval in shorter steps, straight away.
+    let went_on = short_steps(&fmu);
+    assert_eq!(went_on.len(), never.len());
+    for (k, (r, n)) in went_on.iter().zip(&never).enumerate() {
+        for ((x, y), &v) in r.iter().zip(n).zip(&all) {
+            assert_eq!(
+                x.to_bits(),
+                y.to_bits(),
+                "step {k}: {} is {x:?}, the run that never discarded has {y:?}",
+                VARIABLES[v as usize].name
+            );
+        }
+    }
+    fmu.assert_messages_well_formed();
+}
+
+/// A long Co-Simulation step must give the state that short steps over the same interval
+/// give (each regime is solved exactly and every switch located inside the step), or refuse.
+/// Settings inside their ranges: the default cushion and spine damping, separation and
+/// bottoming, `gravity` 98.1; a 20 g kick for 50 ms, then one step of 0.1 s at no seat
+/// acceleration against 100 steps of 1 ms (which agree with steps of 0.1 ms to 7 digits).
+///
+/// Fails on the current contact integrator: the step of 0.1 s returns fmi2OK with the cushion
+/// compression 3.0568e-2 m where the short steps give 2.1220e-2 m (T12-L1 force 4295 N against
+/// 3248 N). The switches it misses lie inside pieces whose ends and cubic Hermite screen stay in
+/// the regime (the limitation stated in `contact`'s module documentation); steps of 50 ms and
+/// less agree here. Left ignored until the integrator subdivides such steps.
+#[test]
+#[ignore = "a contact step of 0.1 s misses switches and returns OK with a wrong state"]
+fn a_long_contact_step_equals_short_steps_or_is_refused() {
+    let settings: [(&str, Value); 4] = [
+        ("cushion", Value::Boolean(true)),
+        ("cushion.separation", Value::Boolean(true)),
+        ("cushion.bottoming", Value::Boolean(true)),
+        ("gravity", Value::Real(98.1)),
+    ];
+    let kicked = || {
+        let fmu = Fmu::new(false);
+        for (name, value) in settings {
+            let status = match value {
+                Value::Boolean(b) => fmu.set_boolean(name, b),
+                Value::Real(x) => fmu.set_real(name, x),
+                Value::Integer(i) => fmu.set_integer(name, i),
+            };
+            assert_eq!(status, fmi2OK);
+        }
+        fmu.initialize();
+        assert_eq!(fmu.set_real("seat_acceleration", KICK_ACCELERATION), fmi2OK);
+        assert_eq!(fmu.do_step(0.0, 0.05), fmi2OK);
+        assert_eq!(fmu.set_real("seat_acceleration", 0.0), fmi2OK);
+        fmu
+    };
+    let names = [
+        "cushion.compression",
+        "T12_L1.force",
+        "Pelvis.x",
+        "Pelvis.v",
+        "Head.x",
+    ];
+    let vrs: Vec<_> = names.iter().map(|n| vr(n)).collect();
+    let short = kicked();
+    for k in 0..100 {
+        assert_eq!(short.do_step(0.05 + k as f64 * 1e-3, 1e-3), fmi2OK);
+    }
+    let expected = short.get_reals(&vrs);
+    let long = kicked();
+    let status = long.do_step(0.05, 0.1);
+    if status == fmi2Discard {
+        return;
+    }
+    assert_eq!(status, fmi2OK, "{:?}", long.errors());
+    let got = long.get_reals(&vrs);
+    for ((name, g), e) in names.iter().zip(&got).zip(&expected) {
+        assert!(
+            (g - e).abs() <= 1e-6 * e.abs().max(1e-3),
+            "{name}: one step of 0.1 s gives {g:?}, 100 steps of 1 ms {e:?}"
+        );
+    }
 }
