@@ -362,3 +362,146 @@ class CoupledSeat:
         out["DRI_max"] = peak
         out["states"] = np.array(states)
         return out
+
+
+# --- The cushion that only pushes and bottoms out: three linear regimes, switches located. ---
+
+AIRBORNE, CONTACT, BOTTOMED = 0, 1, 2
+
+
+class ContactSpine:
+    """The spine on a cushion with separation and bottoming (MODEL.md's contact law).
+
+    With delta = -x_pelvis the cushion compression, the cushion pushes the pelvis up with
+    F = k delta + c delta' [+ k_b (delta - b) once delta > b] while delta > 0 and that is > 0,
+    else (separation) 0. Each regime (airborne, contact, bottomed) is linear and time-invariant:
+    its generator on w = (x, v, u, u', 1), u = a + g the input, is exponentiated by scipy's expm.
+    A step is walked in `substeps` equal pieces (the pieces' propagators cached per regime); the
+    first piece whose end lies in another regime is bisected on the exact solution
+    (expm of the piece's fraction) down to `resolution` s, and the walk goes on from the first
+    point past the switch, in the regime that point lies in. Nothing is shared with the core.
+    """
+
+    def __init__(self, subject: Subject, separation: bool = True,
+                 bottoming: tuple | None = None, substeps: int = 64,
+                 resolution: float = 1e-15):
+        if not subject.cushion:
+            raise ValueError("the contact reference needs a cushion (k, c)")
+        self.spine = SpineModel(subject)
+        self.s = subject
+        self.separation = separation
+        self.bottoming = bottoming  # (bottom_out m, k_bottom N/m) or None
+        self.substeps = substeps
+        self.resolution = resolution
+        n = self.n = 26
+        kc, cc = subject.cushion
+        m = subject.masses[n - 1]
+        size = self.size = 2 * n + 3
+        self.generators = []
+        for regime in (AIRBORNE, CONTACT, BOTTOMED):
+            gen = np.zeros((size, size))
+            gen[:2 * n, :2 * n] = self.spine.A
+            gen[:2 * n, 2 * n] = self.spine.B
+            gen[2 * n, 2 * n + 1] = 1.0
+            if regime == AIRBORNE:
+                gen[2 * n - 1, n - 1] += kc / m
+                gen[2 * n - 1, 2 * n - 1] += cc / m
+            elif regime == BOTTOMED and bottoming:
+                b, kb = bottoming
+                gen[2 * n - 1, n - 1] -= kb / m
+                gen[2 * n - 1, 2 * n + 2] = -kb * b / m
+            self.generators.append(gen)
+        self._cache: dict = {}
+
+    def force(self, x, v) -> float:
+        """The law's force before the clamp: k delta + c delta' [+ k_b (delta - b)]."""
+        kc, cc = self.s.cushion
+        delta, rate = -x[self.n - 1], -v[self.n - 1]
+        f = kc * delta + cc * rate
+        if self.bottoming and delta > self.bottoming[0]:
+            f += self.bottoming[1] * (delta - self.bottoming[0])
+        return f
+
+    def regime(self, w) -> int:
+        n = self.n
+        x, v = w[:n], w[n:2 * n]
+        delta = -x[n - 1]
+        if self.separation and not (delta > 0.0 and self.force(x, v) > 0.0):
+            return AIRBORNE
+        if self.bottoming and delta > self.bottoming[0]:
+            return BOTTOMED
+        return CONTACT
+
+    def propagator(self, regime: int, tau: float) -> np.ndarray:
+        key = (regime, tau)
+        if key not in self._cache:
+            self._cache[key] = expm(tau * self.generators[regime])
+        return self._cache[key]
+
+    def step(self, z, regime: int, h: float, a0: float, a1: float):
+        """Advances (x, v) over a step of h with the input linear from a0 to a1; returns the
+        state, its regime and the switching instants (s into the step)."""
+        n, g = self.n, self.s.gravity
+        w = np.concatenate([z, [a0 + g, (a1 - a0) / h, 1.0]])
+        piece = h / self.substeps
+        t, switches = 0.0, []
+        for k in range(self.substeps):
+            end = (k + 1) * h / self.substeps
+            tau = end - t
+            nxt = (self.propagator(regime, piece) if math.isclose(tau, piece, rel_tol=1e-12)
+                   else expm(tau * self.generators[regime])) @ w
+            while self.regime(nxt) != regime:
+                lo, hi = 0.0, tau
+                while hi - lo > self.resolution:
+                    mid = 0.5 * (lo + hi)
+                    if mid <= lo or mid >= hi:
+                        break
+                    if self.regime(expm(mid * self.generators[regime]) @ w) == regime:
+                        lo = mid
+                    else:
+                        hi = mid
+                w = expm(hi * self.generators[regime]) @ w
+                regime = self.regime(w)
+                t += hi
+                switches.append(t)
+                if len(switches) > 1000:
+                    raise RuntimeError("the contact chatters")
+                tau = end - t
+                nxt = expm(tau * self.generators[regime]) @ w if tau > 0 else w
+            w, t = nxt, end
+        return w[:2 * n], regime, switches
+
+    def outputs(self, z, regime: int, a: float, dri) -> dict:
+        n, s, g = self.n, self.s, self.s.gravity
+        x, v = z[:n], z[n:]
+        gen = self.generators[regime]
+        acc = gen[n:2 * n, :2 * n] @ z + gen[n:2 * n, 2 * n] * (a + g) + gen[n:2 * n, 2 * n + 2]
+        out = {}
+        for j, d in enumerate(DISCS):
+            delta = x[j + 1] - x[j]
+            out[f"{d}.compression"] = delta
+            out[f"{d}.force"] = s.stiffnesses[j] * (delta + s.beta * (v[j + 1] - v[j]))
+        out["seat_force"] = float(sum(s.masses[i] * (acc[i] + a + g) for i in range(n)))
+        out["head_acceleration"] = acc[0] + a
+        out["cushion.compression"] = -x[n - 1]
+        out["cushion.force"] = 0.0 if regime == AIRBORNE else self.force(x, v)
+        out["DRI"] = DRI_OMEGA ** 2 * dri[0] / G
+        return out
+
+    def simulate(self, steps) -> tuple[np.ndarray, dict, list]:
+        """Runs `steps`, a list of (h, a_start, a_end), from the static equilibrium under
+        gravity on the cushion; the outputs after each step (and at t = 0, with the first
+        step's a_start) use a_end, as the FMU's do, and the switching instants."""
+        z = self.spine.static_state()
+        regime = self.regime(np.concatenate([z, [0.0, 0.0, 1.0]]))
+        dri = np.zeros(2)
+        rows = [self.outputs(z, regime, steps[0][1], dri)]
+        t, times, switches = 0.0, [0.0], []
+        for h, a0, a1 in steps:
+            z, regime, found = self.step(z, regime, h, a0, a1)
+            switches.extend(t + s for s in found)
+            dri, _ = dri_step(dri, h, a0, a1)
+            t += h
+            times.append(t)
+            rows.append(self.outputs(z, regime, a1, dri))
+        return np.array(times), {k: np.array([r[k] for r in rows]) for k in rows[0]}, switches
