@@ -28,8 +28,9 @@ use support::{
 /// The linear cushion of every case: Van Toen et al.'s mean buttock tissue.
 const CUSHION: Seat = Seat::Linear(Cushion::VAN_TOEN_MEAN);
 
-/// The cell of a column that needs the contact cushion (separation and bottoming).
-const PENDING: &str = "pending";
+/// The cushion with separation and bottoming: the same tissue as [`CUSHION`], which only pushes
+/// and bottoms out past 30 mm (the FMU's defaults).
+const CONTACT: Seat = Seat::Contact(Cushion::VAN_TOEN_MEAN);
 
 /// Time simulated after a pulse ends (s): the slowest mode with the cushion (about 5 Hz)
 /// reaches its first peak well within it.
@@ -272,8 +273,8 @@ fn yoganandan_t12_l1_forces() {
             |occupant: &Occupant, seat| run(occupant, seat, 0.0, &pulse, stop).disc_force[T12_L1];
         // By seat and occupant; the scaled 50th percentile (λ = 1) is the paper's subject.
         let by_size =
-            [Seat::Rigid, CUSHION].map(|seat| people.each_ref().map(|p| peak_of(p, seat)));
-        let [rigid, cushion] = by_size.map(|forces| forces[1]);
+            [Seat::Rigid, CUSHION, CONTACT].map(|seat| people.each_ref().map(|p| peak_of(p, seat)));
+        let [rigid, cushion, contact] = by_size.map(|forces| forces[1]);
         let seated =
             run(&mid_male(), Seat::Rigid, STANDARD_GRAVITY, &pulse, stop).disc_force[T12_L1];
         seats.push(vec![
@@ -286,13 +287,13 @@ fn yoganandan_t12_l1_forces() {
             ratio(seated, force),
             kn(cushion),
             ratio(cushion, force),
-            PENDING.into(),
+            kn(contact),
+            ratio(contact, force),
         ]);
         let mut row = vec![fixed(duration * 1e3, 0), kn(force)];
         for f in by_size.iter().flatten() {
             row.push(format!("{} ({})", kn(*f), ratio(*f, force)));
         }
-        row.push(PENDING.into());
         sizes.push(row);
     }
     check_table(
@@ -308,7 +309,8 @@ fn yoganandan_t12_l1_forces() {
                 "ratio",
                 "linear cushion (kN)",
                 "ratio",
-                "cushion with separation and bottoming",
+                "cushion with separation and bottoming (kN)",
+                "ratio",
             ],
             &seats,
         ),
@@ -325,7 +327,9 @@ fn yoganandan_t12_l1_forces() {
                 "cushion, 5th",
                 "cushion, 50th",
                 "cushion, 95th",
-                "contact cushion",
+                "contact cushion, 5th",
+                "contact cushion, 50th",
+                "contact cushion, 95th",
             ],
             &sizes,
         ),
@@ -361,14 +365,14 @@ fn van_toen_falls_onto_the_buttocks() {
     };
     let mut floors = Vec::new();
     // The paper's rigid seat: the pelvis stops dead; and the skin alone on an unyielding floor.
-    for (name, seat) in [
-        ("pelvis arrested (rigid seat, no skin)", Seat::Rigid),
-        ("skin alone (floor unyielding)", CUSHION),
+    for (name, seat, contact) in [
+        ("pelvis arrested (rigid seat, no skin)", Seat::Rigid, None),
+        ("skin alone (floor unyielding)", CUSHION, Some(CONTACT)),
     ] {
         let peaks = fall(&mid_male(), seat);
         let support = match seat {
-            Seat::Rigid => "—".into(),
             Seat::Linear(c) => format!("{} / {}", kn(c.stiffness), kn(c.damping)),
+            _ => "—".into(),
         };
         floors.push(vec![
             name.into(),
@@ -377,7 +381,8 @@ fn van_toen_falls_onto_the_buttocks() {
             "—".into(),
             kn(peaks.disc_force[l4_l5]),
             "—".into(),
-            PENDING.into(),
+            contact.map_or("—".into(), |c| kn(fall(&mid_male(), c).disc_force[l4_l5])),
+            "—".into(),
         ]);
     }
     for row in &rows {
@@ -385,6 +390,7 @@ fn van_toen_falls_onto_the_buttocks() {
         let published = number(row, "peak_L4L5_kN").expect("L4/L5 force") * 1e3;
         let cushion = skin_on_floor(floor);
         let peaks = fall(&mid_male(), Seat::Linear(cushion));
+        let contact = fall(&mid_male(), Seat::Contact(cushion)).disc_force[l4_l5];
         floors.push(vec![
             row["floor"].clone(),
             kn(floor),
@@ -392,7 +398,8 @@ fn van_toen_falls_onto_the_buttocks() {
             kn(published),
             kn(peaks.disc_force[l4_l5]),
             ratio(peaks.disc_force[l4_l5], published),
-            PENDING.into(),
+            kn(contact),
+            ratio(contact, published),
         ]);
     }
     check_table(
@@ -405,7 +412,8 @@ fn van_toen_falls_onto_the_buttocks() {
                 "published L4–L5 (kN)",
                 "model L4–L5 (kN)",
                 "ratio",
-                "contact cushion",
+                "with separation and bottoming (kN)",
+                "ratio",
             ],
             &floors,
         ),
@@ -457,11 +465,12 @@ fn van_toen_falls_onto_the_buttocks() {
             let floor = number(row, "floor_stiffness_N_per_m").expect("k");
             let published = number(row, "peak_L4L5_kN").expect("L4/L5 force") * 1e3;
             let mut cells = vec![row["floor"].clone(), kn(published)];
-            for p in &people {
-                let f = fall(p, Seat::Linear(skin_on_floor(floor))).disc_force[l4_l5];
-                cells.push(format!("{} ({})", kn(f), ratio(f, published)));
+            for seat in [Seat::Linear, Seat::Contact].map(|s| s(skin_on_floor(floor))) {
+                for p in &people {
+                    let f = fall(p, seat).disc_force[l4_l5];
+                    cells.push(format!("{} ({})", kn(f), ratio(f, published)));
+                }
             }
-            cells.push(PENDING.into());
             cells
         })
         .collect();
@@ -474,7 +483,9 @@ fn van_toen_falls_onto_the_buttocks() {
                 "5th",
                 "50th",
                 "95th",
-                "contact cushion",
+                "contact, 5th",
+                "contact, 50th",
+                "contact, 95th",
             ],
             &sizes,
         ),
@@ -507,9 +518,9 @@ fn rupp_whole_body_seat_pulses() {
         let pulse = half_sine(dv, ttp);
         let stop = ttp + AFTER_PULSE;
         // By seat and occupant; the scaled 50th percentile (λ = 1) is the paper's subject.
-        let by_size = [Seat::Rigid, CUSHION]
+        let by_size = [Seat::Rigid, CUSHION, CONTACT]
             .map(|seat| people.each_ref().map(|p| run(p, seat, 0.0, &pulse, stop)));
-        let [rigid, soft] = [&by_size[0][1], &by_size[1][1]];
+        let [rigid, soft, contact] = [&by_size[0][1], &by_size[1][1], &by_size[2][1]];
         let top = |p: &Peaks| {
             let j = p.risk_ranking()[0];
             format!("{} {}", disc_label(j), fixed(p.risk[j], 2))
@@ -526,11 +537,11 @@ fn rupp_whole_body_seat_pulses() {
             top(rigid),
             kn(soft.disc_force[24]),
             top(soft),
-            PENDING.into(),
+            kn(contact.disc_force[24]),
+            top(contact),
         ]);
         let mut cells = vec![condition];
         cells.extend(by_size.iter().flatten().map(top));
-        cells.push(PENDING.into());
         sizes.push(cells);
     }
     check_table(
@@ -548,7 +559,8 @@ fn rupp_whole_body_seat_pulses() {
                 "rigid: highest risk",
                 "cushion: L5–S1 (kN)",
                 "cushion: highest risk",
-                "contact cushion",
+                "contact cushion: L5–S1 (kN)",
+                "contact cushion: highest risk",
             ],
             &rows,
         ),
@@ -564,7 +576,9 @@ fn rupp_whole_body_seat_pulses() {
                 "cushion, 5th",
                 "cushion, 50th",
                 "cushion, 95th",
-                "contact cushion",
+                "contact cushion, 5th",
+                "contact cushion, 50th",
+                "contact cushion, 95th",
             ],
             &sizes,
         ),
@@ -623,7 +637,11 @@ fn far_25_562_triangle() {
         ),
     );
     let mut rows = Vec::new();
-    for (seat_name, seat) in [("rigid", Seat::Rigid), ("linear cushion", CUSHION)] {
+    for (seat_name, seat) in [
+        ("rigid", Seat::Rigid),
+        ("linear cushion", CUSHION),
+        ("cushion with separation and bottoming", CONTACT),
+    ] {
         for p in &occupants() {
             let peaks = run(p, seat, 0.0, &pulse, stop);
             let load = peaks.disc_force[24];
@@ -638,14 +656,6 @@ fn far_25_562_triangle() {
             ]);
         }
     }
-    rows.push(vec![
-        "contact cushion".into(),
-        "all".into(),
-        PENDING.into(),
-        PENDING.into(),
-        PENDING.into(),
-        PENDING.into(),
-    ]);
     check_table(
         "far",
         &markdown(

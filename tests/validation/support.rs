@@ -5,7 +5,9 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+use spine_ejection::contact::{self, Bottoming, ContactLaw};
 use spine_ejection::fracture::disc_strengths;
+use spine_ejection::parameter::{DEFAULT_BOTTOM_OUT, DEFAULT_K_BOTTOM};
 use spine_ejection::study::occupant::{self, PAPER_BODY_MASS, PERCENTILES};
 use spine_ejection::subject::{BODY_COUNT, DISC_COUNT, DISC_NAMES};
 use spine_ejection::{
@@ -202,17 +204,35 @@ pub enum Seat {
     Rigid,
     /// A linear spring-damper under the pelvis.
     Linear(Cushion),
+    /// The same spring-damper with separation (it only pushes) and bottoming at the FMU's
+    /// defaults (`cushion.bottom_out` 30 mm, `cushion.k_bottom` 1 MN/m).
+    Contact(Cushion),
+}
+
+/// The contact law of [`Seat::Contact`].
+pub fn contact_law() -> ContactLaw {
+    ContactLaw {
+        separation: true,
+        bottoming: Some(Bottoming {
+            bottom_out: DEFAULT_BOTTOM_OUT,
+            stiffness: DEFAULT_K_BOTTOM,
+        }),
+    }
 }
 
 /// The model of `occupant` on `seat` with `gravity` (m/s²).
 pub fn model(occupant: &Occupant, seat: Seat, gravity: f64) -> SpineModel {
-    let cushion = match seat {
-        Seat::Rigid => None,
-        Seat::Linear(c) => Some(c),
+    let (cushion, law) = match seat {
+        Seat::Rigid => (None, ContactLaw::default()),
+        Seat::Linear(c) => (Some(c), ContactLaw::default()),
+        Seat::Contact(c) => (Some(c), contact_law()),
     };
     SpineModel::new(
         occupant.subject.clone(),
-        ModelOptions::new(cushion, gravity),
+        ModelOptions {
+            contact: law,
+            ..ModelOptions::new(cushion, gravity)
+        },
     )
     .expect("a valid model")
 }
@@ -306,6 +326,12 @@ pub fn impact(occupant: &Occupant, seat: Seat, gravity: f64, speed: f64, stop_ti
     let n = m.dof();
     let mut simulation = Simulation::new(m, Solver::Exact).expect("a simulation");
     let at_rest = simulation.state().clone();
+    // At contact: the cushion uncompressed and closing at `speed` (with separation, the
+    // pelvis is at the surface, about to land).
+    let regime = match seat {
+        Seat::Contact(c) => contact::law_regime(c, contact_law(), 0.0, speed),
+        _ => at_rest.regime,
+    };
     simulation
         .set_state(State {
             time: 0.0,
@@ -315,6 +341,7 @@ pub fn impact(occupant: &Occupant, seat: Seat, gravity: f64, speed: f64, stop_ti
             dri_max: 0.0,
             risk_max: 0.0,
             risk_level: None,
+            regime,
             ..at_rest
         })
         .expect("a valid state");
