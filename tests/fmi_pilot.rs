@@ -760,3 +760,118 @@ fn a_long_contact_step_equals_short_steps_or_is_refused() {
         );
     }
 }
+
+// ------------------------------------------------------------------------------------------
+// The new parameters at the ends of their declared ranges and just past them.
+
+/// Every new parameter (`occupant.mass`, `cushion.k`, `cushion.c`, `cushion.bottom_out`,
+/// `cushion.k_bottom`) at each end of its declared range, with separation and bottoming on:
+/// Co-Simulation steps the catapult-then-deceleration pulse with every Real finite under OK,
+/// and Model Exchange initializes, settles event mode in a bounded number of rounds and gives
+/// finite derivatives and event indicators. Just past either end the value is refused by
+/// fmi2SetReal with its name, and after fmi2Reset the same instance runs again.
+#[test]
+fn new_parameters_at_and_past_the_ends_of_their_ranges() {
+    use spine_ejection::limits::{
+        CUSHION_BOTTOM_OUT, CUSHION_DAMPING, CUSHION_K_BOTTOM, CUSHION_STIFFNESS, OCCUPANT_MASS,
+    };
+    let all = all_reals();
+    let parameters = [
+        ("occupant.mass", OCCUPANT_MASS),
+        ("cushion.k", CUSHION_STIFFNESS),
+        ("cushion.c", CUSHION_DAMPING),
+        ("cushion.bottom_out", CUSHION_BOTTOM_OUT),
+        ("cushion.k_bottom", CUSHION_K_BOTTOM),
+    ];
+    let run_cs = |fmu: &Fmu, label: &str| {
+        set_fmi2(fmu);
+        fmu.initialize();
+        for k in 0..300 {
+            let t = k as f64 * STEP;
+            assert_eq!(fmu.set_real("seat_acceleration", pulse(t)), fmi2OK);
+            assert_eq!(
+                fmu.do_step(t, STEP),
+                fmi2OK,
+                "{label}, step {k}: {:?}",
+                fmu.errors()
+            );
+            let values = fmu.get_reals(&all);
+            if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+                panic!(
+                    "{label}, step {k}: {} is {:?}",
+                    VARIABLES[all[i] as usize].name, values[i]
+                );
+            }
+        }
+    };
+    for (name, range) in parameters {
+        for value in [range.min, range.max] {
+            let label = format!("{name} = {value:?}");
+            let cs = Fmu::new(false);
+            assert_eq!(
+                cs.set_real(name, value),
+                fmi2OK,
+                "{label}: {:?}",
+                cs.errors()
+            );
+            run_cs(&cs, &label);
+
+            let me = Fmu::try_new("spine", fmi2ModelExchange, GUID, None, false, |_| {})
+                .0
+                .unwrap();
+            assert_eq!(me.set_real(name, value), fmi2OK);
+            set_fmi2(&me);
+            me.initialize();
+            let mut info = fmi2EventInfo::default();
+            let mut rounds = 0;
+            loop {
+                assert_eq!(
+                    unsafe { fmi2NewDiscreteStates(me.c, &mut info) },
+                    fmi2OK,
+                    "{label}"
+                );
+                rounds += 1;
+                if info.newDiscreteStatesNeeded == fmi2False {
+                    break;
+                }
+                assert!(rounds < 10, "{label}: event iteration does not settle");
+            }
+            assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, fmi2OK);
+            let mut dx = [f64::NAN; 54];
+            let mut z = [f64::NAN; 3];
+            assert_eq!(
+                unsafe { fmi2GetDerivatives(me.c, dx.as_mut_ptr(), 54) },
+                fmi2OK
+            );
+            assert_eq!(
+                unsafe { fmi2GetEventIndicators(me.c, z.as_mut_ptr(), 3) },
+                fmi2OK
+            );
+            assert!(
+                dx.iter().chain(&z).all(|v| v.is_finite()),
+                "{label}: {dx:?} {z:?}"
+            );
+        }
+        let below = if range.min == 0.0 {
+            -f64::MIN_POSITIVE
+        } else {
+            range.min * (1.0 - 1e-12)
+        };
+        for value in [below, range.max * (1.0 + 1e-12)] {
+            let label = format!("{name} = {value:?}");
+            let fmu = Fmu::new(false);
+            let status = fmu.set_real(name, value);
+            assert_eq!(status, fmi2Error, "{label} is accepted");
+            assert!(
+                fmu.errors()
+                    .iter()
+                    .any(|e| e.contains(name) && e.contains("outside its range")),
+                "{label}: {:?}",
+                fmu.errors()
+            );
+            assert_eq!(fmu.reset(), fmi2OK, "{label}: {:?}", fmu.errors());
+            fmu.clear_messages();
+            run_cs(&fmu, &format!("after {label} and fmi2Reset"));
+        }
+    }
+}

@@ -342,7 +342,6 @@ pub fn impact(occupant: &Occupant, seat: Seat, gravity: f64, speed: f64, stop_ti
             risk_max: 0.0,
             risk_level: None,
             regime,
-            ..at_rest
         })
         .expect("a valid state");
     let mut peaks = Peaks::new();
