@@ -45,9 +45,11 @@
 //! (where further switches are found the same way), and the rest of the step by the new
 //! regime's dyadic propagators.
 //!
-//! Limitation: a switching function that leaves and re-enters its regime within one piece with
-//! endpoints and cubic Hermite interpolant all inside is not detected (an excursion shorter
-//! than the curvature of the function over the piece shows).
+//! No piece longer than [`MAX_SCREENED_PIECE`] is screened whole: a longer step is walked in
+//! dyadic pieces of at most that length. Limitation: a switching function that leaves and
+//! re-enters its regime within one piece with endpoints and cubic Hermite interpolant all inside
+//! is not detected (an excursion shorter than the curvature of the function over the piece
+//! shows).
 //!
 //! # Chattering
 //!
@@ -77,6 +79,13 @@ use crate::simulation::{Simulation, Solver};
 
 /// Most switches located inside one step; a step that needs more is refused.
 pub const MAX_SWITCHES: usize = 16;
+
+/// Longest piece (s) whose switching functions are screened on one cubic Hermite interpolant:
+/// over a longer piece the chain can oscillate (its slowest oscillation on the cushion is of
+/// about 0.1 s) out of a regime and back between the piece's ends. A longer step is walked in
+/// dyadic pieces of at most this length, so that a step of 1 s finds the switches that steps
+/// of 1 ms do. 1 ms is well under the 50 ms below which steps were seen to agree.
+pub const MAX_SCREENED_PIECE: f64 = 1e-3;
 
 /// Deepest dyadic level: a step of 2⁴⁰ finest cells.
 pub const MAX_DEPTH: u32 = 40;
@@ -945,7 +954,8 @@ impl ContactIntegrator {
             regime: r,
             cushion_force: 0.0,
         };
-        let clean = self.inside(r, next.as_slice())
+        let clean = h <= MAX_SCREENED_PIECE
+            && self.inside(r, next.as_slice())
             && !self.suspect(r, z.as_slice(), next.as_slice(), u_start, u_end, h);
         if !clean {
             let depth = levels.depth;
@@ -1006,7 +1016,8 @@ impl ContactIntegrator {
         let mut end = DVector::zeros(z.len());
         levels.maps[j as usize].apply(z, u0, u1, &mut end);
         let width = walk.cell * size as f64;
-        if self.inside(regime, end.as_slice())
+        if width <= MAX_SCREENED_PIECE
+            && self.inside(regime, end.as_slice())
             && !self.suspect(regime, z.as_slice(), end.as_slice(), u0, u1, width)
         {
             z.copy_from(&end);

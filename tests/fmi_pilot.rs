@@ -698,19 +698,16 @@ fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
 }
 
 /// A long Co-Simulation step must give the state that short steps over the same interval
-/// give (each regime is solved exactly and every switch located inside the step), or refuse.
+/// give: each regime is solved exactly and every switch located inside the step.
 /// Settings inside their ranges: the default cushion and spine damping, separation and
 /// bottoming, `gravity` 98.1; a 20 g kick for 50 ms, then one step of 0.1 s at no seat
 /// acceleration against 100 steps of 1 ms (which agree with steps of 0.1 ms to 7 digits).
 ///
-/// Fails on the current contact integrator: the step of 0.1 s returns fmi2OK with the cushion
-/// compression 3.0568e-2 m where the short steps give 2.1220e-2 m (T12-L1 force 4295 N against
-/// 3248 N). The switches it misses lie inside pieces whose ends and cubic Hermite screen stay in
-/// the regime (the limitation stated in `contact`'s module documentation); steps of 50 ms and
-/// less agree here. Left ignored until the integrator subdivides such steps.
+/// Failed when a whole step was screened on one cubic Hermite interpolant: the step of 0.1 s
+/// returned fmi2OK with the cushion compression 3.0568e-2 m where the short steps give
+/// 2.1220e-2 m (T12-L1 force 4295 N against 3248 N); steps of 50 ms and less agreed.
 #[test]
-#[ignore = "a contact step of 0.1 s misses switches and returns OK with a wrong state"]
-fn a_long_contact_step_equals_short_steps_or_is_refused() {
+fn a_long_contact_step_equals_short_steps() {
     let settings: [(&str, Value); 4] = [
         ("cushion", Value::Boolean(true)),
         ("cushion.separation", Value::Boolean(true)),
@@ -747,11 +744,8 @@ fn a_long_contact_step_equals_short_steps_or_is_refused() {
     }
     let expected = short.get_reals(&vrs);
     let long = kicked();
-    let status = long.do_step(0.05, 0.1);
-    if status == fmi2Discard {
-        return;
-    }
-    assert_eq!(status, fmi2OK, "{:?}", long.errors());
+    // Its switches are located, not refused.
+    assert_eq!(long.do_step(0.05, 0.1), fmi2OK, "{:?}", long.errors());
     let got = long.get_reals(&vrs);
     for ((name, g), e) in names.iter().zip(&got).zip(&expected) {
         assert!(
