@@ -52,7 +52,7 @@
 //! # Chattering
 //!
 //! At most [`MAX_SWITCHES`] switches are located inside one step. A step that needs more is
-//! **refused**: [`ContactIntegrator::advance`] returns [`Error::Numerical`] naming the count and
+//! **refused**: [`ContactIntegrator::advance`] returns [`Error::Chattering`] naming the count and
 //! the time reached, and leaves the state and regime unchanged. The caller may retry with
 //! shorter steps; nothing is discarded silently. Every loop is bounded (the dyadic walk by J ≤
 //! [`MAX_DEPTH`], the bisection by its iteration cap, the switches by [`MAX_SWITCHES`]), so a
@@ -69,11 +69,11 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::Error;
 use crate::expm::expm_minus_identity;
 use crate::lti::{SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::{Cushion, SpineModel};
 use crate::simulation::{Simulation, Solver};
+use crate::{Chattering, Error};
 
 /// Most switches located inside one step; a step that needs more is refused.
 pub const MAX_SWITCHES: usize = 16;
@@ -1113,15 +1113,11 @@ impl ContactIntegrator {
                 }
             }
             if report.switches == MAX_SWITCHES {
-                return Err(Error::Numerical(
-                    format!(
-                        "the contact switches more than {MAX_SWITCHES} times in one step of {:?} s \
-                     (chattering, refused at {:?} s into it); take shorter steps",
-                        walk.h,
-                        t_left + offset + hi
-                    )
-                    .into(),
-                ));
+                return Err(Error::Chattering(Chattering {
+                    max_switches: MAX_SWITCHES,
+                    step: walk.h,
+                    at: t_left + offset + hi,
+                }));
             }
             series.eval(hi, &mut point);
             let new_regime = self.regime_of_z(point.as_slice());

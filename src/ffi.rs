@@ -12,7 +12,7 @@ use std::sync::Once;
 
 use crate::interface::logger::CATEGORY_ERROR;
 use crate::interface::phase::Call;
-use crate::interface::{CallResult, Instance, LogSink, Snapshot, Status};
+use crate::interface::{CallError, CallResult, Instance, LogSink, Snapshot, Status};
 
 thread_local! {
     /// Whether this thread is inside an exported function, where a panic is caught and logged
@@ -40,12 +40,23 @@ pub(crate) fn catch_unwind<R>(f: impl FnOnce() -> R + UnwindSafe) -> std::thread
 }
 
 /// The text of a caught panic.
-pub(crate) fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
+fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
     panic
         .downcast_ref::<String>()
         .cloned()
         .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
         .unwrap_or_default()
+}
+
+/// What a call run under [`catch_unwind`] gave: its value, or why it failed (a caught panic is
+/// an internal error).
+pub(crate) fn caught<T, E: Into<CallError>>(
+    result: std::thread::Result<Result<T, E>>,
+) -> Result<T, CallError> {
+    match result {
+        Ok(outcome) => outcome.map_err(Into::into),
+        Err(panic) => Err(CallError::Internal(panic_text(&*panic))),
+    }
 }
 
 /// An exported FMI function that runs `body` on its instance through [`call`]: the instance
@@ -162,11 +173,9 @@ pub(crate) unsafe fn call<S: LogSink>(
     let Some(inst) = (unsafe { handle::<S>(c) }) else {
         return Status::Error;
     };
-    let message = match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
-        Ok(Ok(status)) => return status,
-        Ok(Err(message)) if message.starts_with(function) => message,
-        Ok(Err(message)) => format!("{function}: {message}"),
-        Err(panic) => format!("{function}: internal error: {}", panic_text(&*panic)),
+    let message = match caught(catch_unwind(AssertUnwindSafe(|| f(&mut *inst)))) {
+        Ok(status) => return status,
+        Err(error) => error.logged(function),
     };
     // The state first, the message last: the logger may re-enter, or even free the instance.
     inst.phase = Instance::<S>::phase_after_error();
@@ -362,7 +371,8 @@ pub(crate) unsafe fn serialize_state<S: LogSink>(
         return Err(format!(
             "size is {size}, the state needs {} bytes (the serialized state size)",
             bytes.len()
-        ));
+        )
+        .into());
     }
     // SAFETY: `out` is NULL or holds `size` bytes by the caller's contract; `slice_mut` refuses
     // NULL unless `size` is 0.

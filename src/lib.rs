@@ -16,6 +16,7 @@
 pub mod contact;
 pub mod dri;
 pub mod ejection;
+mod error;
 pub mod expm;
 #[cfg(feature = "fmi")]
 #[allow(unsafe_code)]
@@ -53,6 +54,7 @@ pub mod study;
 pub mod subject;
 pub mod tridiagonal;
 
+pub use error::{Chattering, Error};
 pub use model::{Cushion, ModelOptions, SpineModel};
 pub use outputs::{Outputs, Quantity};
 pub use parameter::Parameter;
@@ -60,44 +62,3 @@ pub use parameters::Parameters;
 pub use pulse::Pulse;
 pub use simulation::{History, Simulation, Solver, State, simulate};
 pub use subject::Subject;
-
-/// Errors of the core; each message names what was wrong.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum Error {
-    /// A subject file that does not parse or lacks or misnames a level.
-    #[error("invalid subject: {0}")]
-    InvalidSubject(String),
-    /// A parameter or option that is not acceptable beyond its range (e.g. Newmark with
-    /// 2β < γ, an unknown filter class, a stop time that is not a whole number of steps).
-    #[error("invalid parameter: {0}")]
-    InvalidParameter(String),
-    /// A step or an input series that cannot be taken: a step size that is not positive, more
-    /// Newmark sub-steps than allowed, sample times that do not increase.
-    #[error("invalid input: {0}")]
-    InvalidInput(String),
-    /// A pulse table or file that is malformed: too few or non-finite samples, times that do
-    /// not increase from t ≥ 0, a missing column.
-    #[error("invalid pulse: {0}")]
-    InvalidPulse(String),
-    /// A state to restore that does not fit the model (wrong sizes) or holds a non-finite value.
-    #[error("invalid state: {0}")]
-    InvalidState(String),
-    /// A ranged parameter or the input outside its range from [`limits`]; the front end may
-    /// name `parameter` in its own convention.
-    #[error("{parameter} = {value:?} is outside its range [{:?}, {:?}]", range.min, range.max)]
-    OutOfRange {
-        /// The parameter or input that is out of range.
-        parameter: Parameter,
-        /// The value it was given, in its SI unit.
-        value: f64,
-        /// The range it must lie in.
-        range: limits::Range,
-    },
-    /// The numerics could not deliver a trustworthy result (a discretisation failed its own
-    /// check, or a step would have produced a non-finite value); the state is unchanged.
-    #[error("numerical failure: {0}")]
-    Numerical(#[from] numerical::NumericalError),
-    /// A file that cannot be read or written; the message names it.
-    #[error("{0}")]
-    Io(String),
-}

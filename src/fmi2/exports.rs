@@ -14,7 +14,7 @@ use crate::ffi::{self, slice, slice_mut, write};
 use crate::interface::logger::{CATEGORY_ERROR, c_string};
 use crate::interface::phase::Call;
 use crate::interface::variables::{Kind, lookup};
-use crate::interface::{FmiVersion, Instance, InterfaceType, LogSink, Status};
+use crate::interface::{CallResult, FmiVersion, Instance, InterfaceType, LogSink, Status};
 
 /// The importer's callbacks: messages go to its logger with a `"%s"` format.
 #[derive(Clone, Copy)]
@@ -91,7 +91,7 @@ on_instance! {
         // `slice` refuses NULL unless `nCategories` is 0.
         let pointers = unsafe { slice(categories, nCategories, "categories") }?;
         if let Some(k) = pointers.iter().position(|p| p.is_null()) {
-            return Err(format!("category {k} is NULL"));
+            return Err(format!("category {k} is NULL").into());
         }
         // SAFETY: the loop above refused any NULL element, and by the FMI contract each non-NULL
         // category is a NUL-terminated string that outlives this call.
@@ -206,10 +206,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             loggingOn != fmi2False,
         )
     });
-    let message = match result {
-        Ok(Ok(instance)) => return ffi::into_handle(instance),
-        Ok(Err(message)) => message,
-        Err(panic) => format!("internal error: {}", ffi::panic_text(&*panic)),
+    let error = match ffi::caught(result) {
+        Ok(instance) => return ffi::into_handle(instance),
+        Err(error) => error,
     };
     // SAFETY: `instanceName` is NULL or a NUL-terminated string by the FMI contract, and
     // `ffi::string` checks NULL; a name that is not UTF-8 is reported as empty.
@@ -221,7 +220,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         &c_string(name),
         Status::Error,
         CATEGORY_ERROR,
-        &format!("fmi2Instantiate: {message}"),
+        &error.logged("fmi2Instantiate"),
     );
     std::ptr::null_mut()
 }
@@ -314,16 +313,17 @@ on_instance! {
     }
 }
 
-fn no_string(vrs: &[u32]) -> Result<Status, String> {
+fn no_string(vrs: &[u32]) -> CallResult {
     match vrs.first().map(|&vr| (vr, lookup(vr))) {
         None => Ok(Status::Ok),
         Some((vr, Some(b))) => Err(format!(
             "value reference {vr} is {} of type {:?}, not String",
             b.variable.name, b.variable.kind
-        )),
-        Some((vr, None)) => Err(format!(
-            "unknown value reference {vr} (this FMU has no String variables)"
-        )),
+        )
+        .into()),
+        Some((vr, None)) => {
+            Err(format!("unknown value reference {vr} (this FMU has no String variables)").into())
+        }
     }
 }
 
@@ -536,7 +536,7 @@ fn status_of<T>(
     inst: &Fmi2Instance,
     value: *mut T,
     f: impl FnOnce(&Fmi2Instance) -> Option<T>,
-) -> Result<Status, String> {
+) -> CallResult {
     inst.require_interface(false)?;
     inst.require(Call::GetStatus)?;
     if value.is_null() {

@@ -16,7 +16,7 @@ use crate::interface::description::NUMBER_OF_EVENT_INDICATORS;
 use crate::interface::logger::{CATEGORY_ERROR, c_string};
 use crate::interface::phase::Call;
 use crate::interface::variables::{Kind, STATE_COUNT, TIME, lookup};
-use crate::interface::{FmiVersion, Instance, InterfaceType, LogSink, Status};
+use crate::interface::{CallResult, FmiVersion, Instance, InterfaceType, LogSink, Status};
 pub use types::*;
 
 /// The `<ModelExchange>` flags of fmi3/modelDescription.xml after modelIdentifier: what this
@@ -107,19 +107,21 @@ fn scalars(n_references: usize, n_values: usize) -> Result<(), String> {
 }
 
 /// A call on a type the FMU has no variable of: fine for no value reference, else refused.
-fn none_of_type(type_name: &str, vrs: &[u32]) -> Result<Status, String> {
+fn none_of_type(type_name: &str, vrs: &[u32]) -> CallResult {
     match vrs.first().map(|&vr| (vr, lookup(vr))) {
         None => Ok(Status::Ok),
         Some((vr, Some(b))) => Err(format!(
             "value reference {vr} is {} of type {:?}, not {type_name}",
             b.variable.name, b.variable.kind
-        )),
-        Some((vr, None)) if vr == TIME.value_reference => Err(format!(
-            "value reference {vr} is time, a Float64, not {type_name}"
-        )),
+        )
+        .into()),
+        Some((vr, None)) if vr == TIME.value_reference => {
+            Err(format!("value reference {vr} is time, a Float64, not {type_name}").into())
+        }
         Some((vr, None)) => Err(format!(
             "unknown value reference {vr} (this FMU has no {type_name} variables)"
-        )),
+        )
+        .into()),
     }
 }
 
@@ -144,7 +146,7 @@ on_instance! {
         // `slice` refuses NULL unless `nCategories` is 0.
         let pointers = unsafe { slice(categories, nCategories, "categories") }?;
         if let Some(k) = pointers.iter().position(|p| p.is_null()) {
-            return Err(format!("category {k} is NULL"));
+            return Err(format!("category {k} is NULL").into());
         }
         // SAFETY: the loop above refused any NULL element, and by the FMI contract each non-NULL
         // category is a NUL-terminated string that outlives this call.
@@ -193,17 +195,16 @@ unsafe fn instantiate(
         instance.declare_time_variable(&TIME);
         Ok::<_, String>(instance)
     }));
-    let message = match result {
-        Ok(Ok(instance)) => return ffi::into_handle(instance),
-        Ok(Err(message)) => message,
-        Err(panic) => format!("internal error: {}", ffi::panic_text(&*panic)),
+    let error = match ffi::caught(result) {
+        Ok(instance) => return ffi::into_handle(instance),
+        Err(error) => error,
     };
     let name = c_string("");
     sink.emit(
         &name,
         Status::Error,
         CATEGORY_ERROR,
-        &format!("{function}: {message}"),
+        &error.logged(function),
     );
     std::ptr::null_mut()
 }

@@ -117,7 +117,8 @@ impl<S: LogSink> Instance<S> {
                 "the FMU state was taken from an instance of the other interface (fmuType {:?}), \
                  this one is fmuType {:?}",
                 snapshot.fmu_type, self.fmu_type
-            ));
+            )
+            .into());
         }
         self.check_consistency(snapshot)
             .map_err(|e| format!("the FMU state is inconsistent: {e}"))?;

@@ -22,7 +22,6 @@
 use crate::Error;
 use crate::contact::{self, Regime};
 use crate::model::SpineModel;
-use crate::numerical::NumericalError;
 
 /// The event indicators: δ (the cushion compression, m), the cushion force before clamping
 /// k·δ + c·δ̇ [+ k_bottom·max(0, δ − bottom_out)] (N), and δ − bottom_out (m).
@@ -141,9 +140,7 @@ pub(crate) fn correct_acceleration(
 /// it was).
 pub(crate) fn discarded_step(error: &Error) -> Option<String> {
     match error {
-        Error::Numerical(NumericalError(message)) if message.contains("switches more than") => {
-            Some(message.clone())
-        }
+        Error::Chattering(chattering) => Some(chattering.to_string()),
         _ => None,
     }
 }
@@ -161,4 +158,65 @@ pub(crate) fn regime_after(model: &SpineModel, x: &[f64], v: &[f64], acceleratio
     x[n - 1] += v[n - 1] * PROBE;
     v[n - 1] += acceleration * PROBE;
     regime_at(model, &x, &v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::discarded_step;
+    use crate::Error;
+    use crate::contact::{ContactIntegrator, ContactLaw, Regime};
+    use crate::model::{Cushion, ModelOptions, SpineModel};
+    use crate::numerical::NumericalError;
+    use crate::subject::Subject;
+
+    #[test]
+    fn a_chattering_step_is_discarded_and_another_failure_is_not() {
+        // Dropped from 5 cm onto a stiff, nearly undamped cushion that it may leave, a subject
+        // without the αM damping bounces dozens of times in one second: more switches than one
+        // step may hold.
+        let options = ModelOptions {
+            cushion: Some(Cushion {
+                stiffness: 1e6,
+                damping: 20.0,
+            }),
+            gravity: 9.81,
+            ..Default::default()
+        };
+        let subject = Subject {
+            alpha: 0.0,
+            beta: 1e-5,
+            ..Subject::paper()
+        };
+        let model = SpineModel::new(subject, options).unwrap();
+        let law = ContactLaw {
+            separation: true,
+            bottoming: None,
+        };
+        let mut integrator = ContactIntegrator::new(&model, law).unwrap();
+        let (mut x, mut v, _) = integrator.initial_state().unwrap();
+        x.iter_mut().for_each(|xi| *xi += 0.05);
+        let mut regime = Regime::Airborne;
+        let error = integrator
+            .advance(&mut x, &mut v, &mut regime, 1.0, 9.81, 9.81)
+            .unwrap_err();
+        let Error::Chattering(chattering) = &error else {
+            panic!("not refused as chattering: {error}");
+        };
+        assert_eq!((chattering.max_switches, chattering.step), (16, 1.0));
+        let reason = discarded_step(&error).expect("a chattering step is discarded");
+        let at = format!("{:?}", chattering.at);
+        assert_eq!(
+            reason,
+            format!(
+                "the contact switches more than 16 times in one step of 1.0 s (chattering, \
+                 refused at {at} s into it); take shorter steps"
+            )
+        );
+        assert_eq!(error.to_string(), format!("numerical failure: {reason}"));
+        // The same words as another numerical failure are not a chattering contact.
+        assert_eq!(
+            discarded_step(&Error::Numerical(NumericalError(reason.clone()))),
+            None
+        );
+    }
 }

@@ -24,7 +24,7 @@ use super::variables::{
     BY_VALUE_REFERENCE, Binding, Bound, Causality, GUID, Kind, STATE_COUNT, STATE_VECTOR, Start,
     VARIABLES, Variable, lookup,
 };
-use super::{CallResult, FmiVersion, InterfaceType, LogSink, Status};
+use super::{CallError, CallResult, FmiVersion, InterfaceType, LogSink, Status};
 
 /// How far a communication point may lie from the FMU's time: a few ulps of the time (whatever
 /// the start time) plus a part in 10⁹ of the time elapsed since the start, for the rounding an
@@ -208,7 +208,7 @@ impl<S: LogSink> Instance<S> {
     /// The one check of the state machine: whether `call` may be made now (the table is
     /// [`phase::allowed`]).
     #[inline]
-    pub(crate) fn require(&self, call: Call) -> Result<(), String> {
+    pub(crate) fn require(&self, call: Call) -> Result<(), CallError> {
         phase::check(S::VERSION, self.phase, self.failure.as_deref(), call)
     }
 
@@ -274,14 +274,15 @@ impl<S: LogSink> Instance<S> {
     ) -> CallResult {
         self.require(Call::SetupExperiment)?;
         if !start_time.is_finite() {
-            return Err(format!("startTime must be finite, got {start_time:?}"));
+            return Err(format!("startTime must be finite, got {start_time:?}").into());
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
         {
             return Err(format!(
                 "stopTime must be finite and not before startTime {start_time:?}, got {stop:?}"
-            ));
+            )
+            .into());
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
@@ -414,14 +415,15 @@ impl<S: LogSink> Instance<S> {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let b = self.bound(vr, &[Kind::Real])?;
             if b.binding != Binding::SeatAcceleration {
-                return Err(format!("{} is not an input", b.variable.name));
+                return Err(format!("{} is not an input", b.variable.name).into());
             }
             if order != 1 {
                 return Err(format!(
                     "derivative order {order} of {} is not \
                      supported (only order 1: the input is interpolated linearly)",
                     b.variable.name
-                ));
+                )
+                .into());
             }
         }
         if let Some(&rate) = values.last() {
@@ -430,7 +432,8 @@ impl<S: LogSink> Instance<S> {
                 return Err(format!(
                     "the derivative of seat_acceleration must be \
                      finite, got {rate:?}"
-                ));
+                )
+                .into());
             }
             self.input_derivative = Some(rate);
         }
@@ -441,9 +444,9 @@ impl<S: LogSink> Instance<S> {
         self.require_interface(false)?;
         self.require(Call::DoStep)?;
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "communicationStepSize must be finite and positive, got {h:?}"
-            ));
+            return Err(
+                format!("communicationStepSize must be finite and positive, got {h:?}").into(),
+            );
         }
         let (start_time, stop_time) = (self.start_time, self.stop_time);
         let (a_start, input_rate) = (self.input, self.input_derivative);
@@ -455,14 +458,15 @@ impl<S: LogSink> Instance<S> {
         {
             return Err(format!(
                 "currentCommunicationPoint {current:?} is not the FMU's time {expected:?}"
-            ));
+            )
+            .into());
         }
         if let Some(stop) = stop_time
             && expected + h > stop + time_tolerance(stop, elapsed + h, h)
         {
-            return Err(format!(
-                "a step of {h:?} from {expected:?} passes stopTime {stop:?}"
-            ));
+            return Err(
+                format!("a step of {h:?} from {expected:?} passes stopTime {stop:?}").into(),
+            );
         }
         let a_end = a_start + h * input_rate.unwrap_or(0.0);
         // An input the derivative takes past its declared range by the step's end is used, as
@@ -470,7 +474,8 @@ impl<S: LogSink> Instance<S> {
         if !a_end.is_finite() {
             return Err(format!(
                 "seat_acceleration would reach {a_end:?} by the step's end: not finite"
-            ));
+            )
+            .into());
         }
         let implausible = !SEAT_ACCELERATION.contains(a_end) && SEAT_ACCELERATION.contains(a_start);
         // Steps continue on the modes; a restored state brings its modal coordinates along.
@@ -492,7 +497,7 @@ impl<S: LogSink> Instance<S> {
                 }
                 return Ok(Status::Discard);
             }
-            return Err(e.to_string());
+            return Err(e.to_string().into());
         }
         let now = start_time + sim.time();
         self.input = a_end;

@@ -9,6 +9,7 @@
 
 mod consistency;
 pub mod description;
+pub mod error;
 pub mod events;
 pub(crate) mod instance;
 pub(crate) mod logger;
@@ -22,6 +23,7 @@ pub mod types;
 mod values;
 pub mod variables;
 
+pub use error::CallError;
 pub use instance::Instance;
 pub use parameters::Parameters;
 pub use phase::Phase;
@@ -46,7 +48,7 @@ pub enum Status {
 
 /// A successful call's status, or the reason it failed (the front end logs it, naming the
 /// function, and puts the instance in the error state).
-pub type CallResult = Result<Status, String>;
+pub type CallResult = Result<Status, CallError>;
 
 /// Which FMI interface an instance was created for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

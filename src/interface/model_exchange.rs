@@ -12,7 +12,7 @@ use super::events;
 use super::instance::{Instance, require_finite, state_name, variable_name};
 use super::phase::{Call, Phase};
 use super::variables::{Binding, Kind, STATE_COUNT, STATE_VECTOR, StateVariable, lookup};
-use super::{CallResult, LogSink, Status};
+use super::{CallError, CallResult, LogSink, Status};
 
 impl<S: LogSink> Instance<S> {
     /// The continuous state vector now (the Pelvis states are 0 with the rigid seat).
@@ -99,7 +99,7 @@ impl<S: LogSink> Instance<S> {
     /// regime: it becomes the regime the state's event indicators give; when that changed it,
     /// the second value (newDiscreteStatesNeeded, discreteStatesNeedUpdate) asks for another
     /// round, which then finds it settled. The continuous states never change at an event.
-    pub(crate) fn new_discrete_states(&mut self) -> Result<(Status, bool), String> {
+    pub(crate) fn new_discrete_states(&mut self) -> Result<(Status, bool), CallError> {
         self.require_interface(true)?;
         self.require(Call::NewDiscreteStates)?;
         if !events::has_events(self.simulation_mut()?.model()) {
@@ -153,7 +153,7 @@ impl<S: LogSink> Instance<S> {
 
     /// fmi2CompletedIntegratorStep: the step is accepted; returns (enterEventMode,
     /// terminateSimulation), both false.
-    pub(crate) fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+    pub(crate) fn completed_integrator_step(&mut self) -> Result<(bool, bool), CallError> {
         self.require_interface(true)?;
         self.require(Call::CompletedIntegratorStep)?;
         self.commit_dri()?;
@@ -168,7 +168,7 @@ impl<S: LogSink> Instance<S> {
         self.require_interface(true)?;
         self.require(Call::SetTime)?;
         if !time.is_finite() {
-            return Err(format!("time must be finite, got {time:?}"));
+            return Err(format!("time must be finite, got {time:?}").into());
         }
         let start = self.start_time;
         let sim = self.simulation_mut()?;
@@ -198,7 +198,8 @@ impl<S: LogSink> Instance<S> {
                 "state {k} ({}) is not finite ({:?})",
                 state_name(k),
                 values[k]
-            ));
+            )
+            .into());
         }
         let sim = self.simulation_mut()?;
         let mut state: State = sim.state().clone();
@@ -249,7 +250,8 @@ impl<S: LogSink> Instance<S> {
                 "ni is {}, the FMU has {NUMBER_OF_EVENT_INDICATORS} \
                  event indicators",
                 out.len()
-            ));
+            )
+            .into());
         }
         self.require_values()?;
         let z = self.event_indicators()?;
@@ -295,14 +297,16 @@ impl<S: LogSink> Instance<S> {
                         "{} is a continuous state; in Co-Simulation the knowns are the \
                          inputs only",
                         b.variable.name
-                    ));
+                    )
+                    .into());
                 }
                 _ => {
                     return Err(format!(
                         "{} is not a known (the knowns are seat_acceleration{})",
                         b.variable.name,
                         if me { " and the continuous states" } else { "" }
-                    ));
+                    )
+                    .into());
                 }
             }
         }
@@ -317,7 +321,8 @@ impl<S: LogSink> Instance<S> {
                         "{} is not an unknown (the unknowns are the outputs{})",
                         b.variable.name,
                         if me { " and the state derivatives" } else { "" }
-                    ));
+                    )
+                    .into());
                 }
             }
         }
@@ -409,14 +414,15 @@ impl<S: LogSink> Instance<S> {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let b = self.bound(vr, &[Kind::Real])?;
             let Binding::Output(_) = b.binding else {
-                return Err(format!("{} is not an output", b.variable.name));
+                return Err(format!("{} is not an output", b.variable.name).into());
             };
             if order != 1 {
                 return Err(format!(
                     "derivative order {order} of {} is not provided \
                      (maxOutputDerivativeOrder=\"1\")",
                     b.variable.name
-                ));
+                )
+                .into());
             }
         }
         let (input, rate) = (self.input, self.last_step_input_rate);

@@ -11,7 +11,7 @@
 //! FMI 3.0 instance never is in the Error state: an error leads to Terminated (FMI 3.0 section
 //! 2.3.1). tests/fmi_state_machine.rs checks every function in every state against them.
 
-use super::FmiVersion;
+use super::{CallError, FmiVersion};
 
 /// The FMI states: Co-Simulation (fmi2DoStep is synchronous, so there is no step in
 /// progress) and Model Exchange (event and continuous-time modes).
@@ -222,12 +222,14 @@ pub(crate) fn check(
     phase: Phase,
     failure: Option<&str>,
     call: Call,
-) -> Result<(), String> {
+) -> Result<(), CallError> {
     let mask = allowed(version, call);
     if mask.contains(phase) {
         Ok(())
     } else {
-        Err(not_allowed(version, phase, failure, mask))
+        Err(CallError::NotAllowed(not_allowed(
+            version, phase, failure, mask,
+        )))
     }
 }
 

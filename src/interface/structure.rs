@@ -15,7 +15,7 @@ use super::description::SOLVER_NEWMARK;
 use super::instance::Instance;
 use super::variables::StateVariable;
 use super::variables::{Causality, GUID, Kind, STATE_VECTOR, Start, VARIABLES, by_name};
-use super::{FmiVersion, InterfaceType, LogSink, Status};
+use super::{CallError, FmiVersion, InterfaceType, LogSink, Status};
 use crate::model::STANDARD_GRAVITY;
 use crate::outputs::Quantity;
 
@@ -86,7 +86,7 @@ enum Change {
 }
 
 /// A Model Exchange instance initialized at `setting` with `changes` applied, in event mode.
-fn initialized(setting: (bool, f64), changes: &[Change]) -> Result<Instance<Quiet>, String> {
+fn initialized(setting: (bool, f64), changes: &[Change]) -> Result<Instance<Quiet>, CallError> {
     let mut instance = Instance::new(
         "structure",
         InterfaceType::ModelExchange,
@@ -119,7 +119,7 @@ fn continuous_knowns() -> Vec<u32> {
 }
 
 /// For each unknown, the knowns with a structural Jacobian entry in any setting.
-fn jacobian_pattern(unknowns: &[u32], knowns: &[u32]) -> Result<Vec<Dependencies>, String> {
+fn jacobian_pattern(unknowns: &[u32], knowns: &[u32]) -> Result<Vec<Dependencies>, CallError> {
     let mut pattern = vec![vec![false; knowns.len()]; unknowns.len()];
     for setting in SETTINGS {
         let mut instance = initialized(setting, &[])?;
@@ -198,7 +198,7 @@ fn probes(setting: (bool, f64)) -> Vec<(u32, Change)> {
     probes
 }
 
-fn values(instance: &mut Instance<Quiet>, unknowns: &[u32]) -> Result<Vec<f64>, String> {
+fn values(instance: &mut Instance<Quiet>, unknowns: &[u32]) -> Result<Vec<f64>, CallError> {
     let mut values = vec![0.0; unknowns.len()];
     for (value, &unknown) in values.iter_mut().zip(unknowns) {
         if variable(unknown).kind == Kind::Integer {
@@ -246,7 +246,7 @@ fn added_output_pattern(quantity: Quantity, base: &[Dependencies]) -> Vec<u32> {
 /// For each initial unknown, the knowns whose probe moves its value in any setting by more
 /// than rounding: a part in 10⁹ of the largest value of its unit among all initial unknowns
 /// (an acceleration that cancels to 0 at rest leaves a few ulps of the terms that cancel).
-fn initial_pattern(unknowns: &[u32]) -> Result<Vec<Dependencies>, String> {
+fn initial_pattern(unknowns: &[u32]) -> Result<Vec<Dependencies>, CallError> {
     let knowns: Vec<u32> = probes(SETTINGS[0]).iter().map(|(k, _)| *k).collect();
     let mut runs = Vec::new();
     for setting in SETTINGS {
@@ -295,7 +295,7 @@ pub fn model_structure() -> Result<ModelStructure, String> {
         )
     };
     let base: Vec<u32> = outputs.iter().copied().filter(|&o| !added(o)).collect();
-    let base_pattern = jacobian_pattern(&base, &knowns)?;
+    let base_pattern = jacobian_pattern(&base, &knowns).map_err(|e| e.to_string())?;
     let output_pattern = outputs
         .iter()
         .map(
@@ -318,8 +318,8 @@ pub fn model_structure() -> Result<ModelStructure, String> {
     initial.sort_unstable();
     Ok(ModelStructure {
         outputs: output_pattern,
-        derivatives: jacobian_pattern(&derivatives, &knowns)?,
-        initial_unknowns: initial_pattern(&initial)?,
+        derivatives: jacobian_pattern(&derivatives, &knowns).map_err(|e| e.to_string())?,
+        initial_unknowns: initial_pattern(&initial).map_err(|e| e.to_string())?,
     })
 }
 

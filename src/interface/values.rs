@@ -258,7 +258,7 @@ impl<S: LogSink> Instance<S> {
             self.settable(b.variable)?;
             match b.binding {
                 Binding::SeatAcceleration if !x.is_finite() => {
-                    return Err(format!("{} = {x:?} is not finite", b.variable.name));
+                    return Err(format!("{} = {x:?} is not finite", b.variable.name).into());
                 }
                 Binding::SeatAcceleration => {
                     if let Err(e) = Parameter::SeatAcceleration.check(x) {
@@ -268,7 +268,7 @@ impl<S: LogSink> Instance<S> {
                 // The one range check, named in the interface's terms.
                 Binding::Parameter(p) => {
                     if let Some(Err(e)) = p.range().map(|_| p.check(x)) {
-                        return Err(parameters::message(&e));
+                        return Err(parameters::message(&e).into());
                     }
                 }
                 _ => {}
@@ -320,7 +320,8 @@ impl<S: LogSink> Instance<S> {
                         "{} = {} does not fit an Int32",
                         b.variable.name,
                         i.to_i64()
-                    ));
+                    )
+                    .into());
                 }
                 // Refused at the call, as a parameter out of its range is (see set_real).
                 Some(i)
@@ -332,7 +333,8 @@ impl<S: LogSink> Instance<S> {
                         "{} = {i} is not an item of the enumeration Solver: 1 (exact) or 2 \
                          (newmark)",
                         b.variable.name
-                    ));
+                    )
+                    .into());
                 }
                 Some(_) => {}
             }

@@ -1,0 +1,67 @@
+//! The errors of the core.
+
+use crate::numerical::NumericalError;
+use crate::parameter::Parameter;
+
+/// Errors of the core; each message names what was wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// A subject file that does not parse or lacks or misnames a level.
+    #[error("invalid subject: {0}")]
+    InvalidSubject(String),
+    /// A parameter or option that is not acceptable beyond its range (e.g. Newmark with
+    /// 2β < γ, an unknown filter class, a stop time that is not a whole number of steps).
+    #[error("invalid parameter: {0}")]
+    InvalidParameter(String),
+    /// A step or an input series that cannot be taken: a step size that is not positive, more
+    /// Newmark sub-steps than allowed, sample times that do not increase.
+    #[error("invalid input: {0}")]
+    InvalidInput(String),
+    /// A pulse table or file that is malformed: too few or non-finite samples, times that do
+    /// not increase from t ≥ 0, a missing column.
+    #[error("invalid pulse: {0}")]
+    InvalidPulse(String),
+    /// A state to restore that does not fit the model (wrong sizes) or holds a non-finite value.
+    #[error("invalid state: {0}")]
+    InvalidState(String),
+    /// A ranged parameter or the input outside its range from [`crate::limits`]; the front end may
+    /// name `parameter` in its own convention.
+    #[error("{parameter} = {value:?} is outside its range [{:?}, {:?}]", range.min, range.max)]
+    OutOfRange {
+        /// The parameter or input that is out of range.
+        parameter: Parameter,
+        /// The value it was given, in its SI unit.
+        value: f64,
+        /// The range it must lie in.
+        range: crate::limits::Range,
+    },
+    /// The numerics could not deliver a trustworthy result (a discretisation failed its own
+    /// check, or a step would have produced a non-finite value); the state is unchanged.
+    #[error("numerical failure: {0}")]
+    Numerical(#[from] NumericalError),
+    /// The contact cushion switched regime more often inside one step than the contact
+    /// integrator locates ([`crate::contact::MAX_SWITCHES`]): chattering. The step is refused
+    /// with the state unchanged; shorter steps may pass. A Co-Simulation step is discarded
+    /// for it rather than failed.
+    #[error("numerical failure: {0}")]
+    Chattering(Chattering),
+    /// A file that cannot be read or written; the message names it.
+    #[error("{0}")]
+    Io(String),
+}
+
+/// The contact switched more often inside one step than [`crate::contact::MAX_SWITCHES`]
+/// (chattering, Zeno contact): where, and how long the step was.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "the contact switches more than {max_switches} times in one step of {step:?} s \
+     (chattering, refused at {at:?} s into it); take shorter steps"
+)]
+pub struct Chattering {
+    /// The most switches one step may hold.
+    pub max_switches: usize,
+    /// The step's length (s).
+    pub step: f64,
+    /// How far into the step (s) the switch past the last one allowed was found.
+    pub at: f64,
+}
