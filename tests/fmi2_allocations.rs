@@ -1,48 +1,14 @@
 //! In steady state the co-simulation hot path allocates nothing: fmi2SetReal of the input,
 //! fmi2SetRealInputDerivatives, fmi2DoStep and fmi2GetReal (all outputs, and one output) make no
-//! heap allocation, with either solver, with and without the cushion. A counting global
-//! allocator (per thread, so the test harness's own threads do not count) proves it.
+//! heap allocation, with either solver, with and without the cushion. The counting global
+//! allocator of tests/allocation_counter (per thread) proves it.
 
+mod allocation_counter;
 mod fmi_support;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use allocation_counter::allocations;
 use fmi_support::*;
 use spine_ejection::fmi2::*;
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards every call to the system allocator; the counter is a const-initialised
-// thread-local Cell, which allocates nothing itself.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static ALLOCATOR: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
 
 const H: f64 = 1e-3;
 

@@ -1,50 +1,16 @@
 //! In steady state the FMI 3.0 co-simulation hot path allocates nothing: fmi3SetFloat64 of the
 //! input, fmi3DoStep and fmi3GetFloat64 (all outputs, and one output) make no heap allocation,
-//! with either solver, with and without the cushion. A counting global allocator (per thread,
-//! so the test harness's own threads do not count) proves it, as tests/fmi2_allocations.rs does
+//! with either solver, with and without the cushion. The counting global allocator of
+//! tests/allocation_counter (per thread) proves it, as tests/fmi2_allocations.rs does
 //! for FMI 2.0.
 
+mod allocation_counter;
 mod fmi_support;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use allocation_counter::allocations;
 use fmi_support::fmi3::Fmu3;
 use fmi_support::*;
 use spine_ejection::fmi3::*;
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards every call to the system allocator; the counter is a const-initialised
-// thread-local Cell, which allocates nothing itself.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static ALLOCATOR: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
 
 const H: f64 = 1e-3;
 
