@@ -3,7 +3,8 @@
 
 use crate::simulation::Simulation;
 
-use super::instance::{Instance, time_tolerance};
+use super::co_simulation::time_tolerance;
+use super::instance::Instance;
 use super::parameters;
 use super::phase::Phase;
 use super::snapshot::Snapshot;

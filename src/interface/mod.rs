@@ -7,6 +7,7 @@
 //! them into slices and map the FMI function onto one call of [`Instance`]; each reports its own
 //! [`Status`] and sends messages through its own [`LogSink`].
 
+mod co_simulation;
 mod consistency;
 pub mod description;
 pub mod error;
@@ -20,6 +21,7 @@ pub(crate) mod phase;
 pub mod snapshot;
 pub mod structure;
 pub mod types;
+mod units;
 mod values;
 pub mod variables;
 

@@ -3,7 +3,7 @@
 
 use std::sync::LazyLock;
 
-use super::description::REAL_TYPES;
+use super::units::REAL_TYPES;
 use crate::outputs::Quantity;
 use crate::parameter::Parameter;
 use crate::subject::{BODY_COUNT, BODY_NAMES};
