@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 use crate::lanes::LANES;
 
 use crate::lti::same_step;
-use crate::model::STANDARD_GRAVITY;
+use crate::pulse::STANDARD_GRAVITY;
 
 /// Natural circular frequency of the DRI model (rad/s).
 pub const DRI_OMEGA: f64 = 52.9;

@@ -74,8 +74,8 @@ impl ModelOptions {
 /// 95th-percentile male (about 1.09) with margin on both sides.
 pub const LENGTH_SCALE_RANGE: (f64, f64) = (0.5, 2.0);
 
-/// Standard gravity (m/s²).
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// Standard gravity (m/s²), defined with the pulses' units; kept here for the model's users.
+pub use crate::pulse::STANDARD_GRAVITY;
 
 #[derive(Debug, Clone)]
 /// The assembled chain: the moving bodies' masses and the tridiagonal K and C of M ẍ + C ẋ +

@@ -49,8 +49,7 @@ pub const PERCENTILES: [Percentile; 3] = [
     },
 ];
 
-/// Whole-body mass (kg) of the person the paper's subject stands for: a 50th-percentile male.
-pub const PAPER_BODY_MASS: f64 = 77.7;
+pub use crate::subject::PAPER_BODY_MASS;
 
 pub use crate::limits::OCCUPANT_MASS;
 

@@ -17,8 +17,7 @@ use std::fmt;
 use crate::limits::{self, Range};
 use crate::model::Cushion;
 use crate::newmark::NewmarkParameters;
-use crate::occupant::PAPER_BODY_MASS;
-use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, Subject};
+use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, PAPER_BODY_MASS, Subject};
 
 /// The `Solver` item `exact`: the exact modal solver.
 pub const SOLVER_EXACT: i32 = 1;

@@ -4,7 +4,9 @@ use std::path::Path;
 
 use crate::Error;
 use crate::filter::{ChannelFrequencyClass, cfc_filter};
-use crate::model::STANDARD_GRAVITY;
+
+/// Standard gravity g₀ (m/s²), the unit of accelerations given in g.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// Unit of the acceleration column of a pulse file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -46,6 +46,10 @@ pub const PAPER_ALPHA: f64 = 19.475;
 /// The paper's stiffness-proportional Rayleigh coefficient β (s), in C = αM + βK.
 pub const PAPER_BETA: f64 = 2.65e-3;
 
+/// Whole-body mass (kg) of the person the paper's subject stands for: a 50th-percentile male
+/// (the reference mass of the occupant scaling).
+pub const PAPER_BODY_MASS: f64 = 77.7;
+
 /// Masses, stiffnesses and damping of one person.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Subject {

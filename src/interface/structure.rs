@@ -16,8 +16,8 @@ use super::instance::Instance;
 use super::variables::StateVariable;
 use super::variables::{Causality, GUID, Kind, STATE_VECTOR, Start, VARIABLES, by_name};
 use super::{CallError, FmiVersion, InterfaceType, LogSink, Status};
-use crate::model::STANDARD_GRAVITY;
 use crate::outputs::Quantity;
+use crate::pulse::STANDARD_GRAVITY;
 
 /// An unknown and the knowns it depends on, by value reference, in ascending order.
 #[derive(Debug, Clone, PartialEq, Eq)]

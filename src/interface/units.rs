@@ -2,8 +2,8 @@
 //! its SI base units and display units, the declared Real types and the `Solver` enumeration.
 //! The variable list of `description.rs` gives each variable its declared type from here.
 
-use crate::model::STANDARD_GRAVITY;
 use crate::parameter::{SOLVER_EXACT, SOLVER_NEWMARK};
+use crate::pulse::STANDARD_GRAVITY;
 
 /// A unit: its SI base-unit exponents and its display units (name, factor).
 #[derive(Debug)]
