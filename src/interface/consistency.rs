@@ -3,7 +3,8 @@
 
 use crate::simulation::Simulation;
 
-use super::instance::{Instance, time_tolerance};
+use super::co_simulation::time_tolerance;
+use super::instance::Instance;
 use super::parameters;
 use super::phase::Phase;
 use super::snapshot::Snapshot;
@@ -117,7 +118,8 @@ impl<S: LogSink> Instance<S> {
                 "the FMU state was taken from an instance of the other interface (fmuType {:?}), \
                  this one is fmuType {:?}",
                 snapshot.fmu_type, self.fmu_type
-            ));
+            )
+            .into());
         }
         self.check_consistency(snapshot)
             .map_err(|e| format!("the FMU state is inconsistent: {e}"))?;

@@ -7,8 +7,10 @@
 //! them into slices and map the FMI function onto one call of [`Instance`]; each reports its own
 //! [`Status`] and sends messages through its own [`LogSink`].
 
+mod co_simulation;
 mod consistency;
 pub mod description;
+pub mod error;
 pub mod events;
 pub(crate) mod instance;
 pub(crate) mod logger;
@@ -19,9 +21,11 @@ pub(crate) mod phase;
 pub mod snapshot;
 pub mod structure;
 pub mod types;
+mod units;
 mod values;
 pub mod variables;
 
+pub use error::CallError;
 pub use instance::Instance;
 pub use parameters::Parameters;
 pub use phase::Phase;
@@ -46,7 +50,7 @@ pub enum Status {
 
 /// A successful call's status, or the reason it failed (the front end logs it, naming the
 /// function, and puts the instance in the error state).
-pub type CallResult = Result<Status, String>;
+pub type CallResult = Result<Status, CallError>;
 
 /// Which FMI interface an instance was created for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
