@@ -69,6 +69,8 @@
 
 use std::sync::Arc;
 
+use macro_rules_attribute::apply;
+
 use nalgebra::{DMatrix, DVector};
 
 use crate::expm::expm_minus_identity;
@@ -217,10 +219,40 @@ struct Map {
 
 impl Map {
     fn apply(&self, z: &DVector<f64>, u_start: f64, u_end: f64, next: &mut DVector<f64>) {
-        next.gemv(1.0, &self.phi, z, 0.0);
-        next.axpy(u_start, &self.gamma_start, 1.0);
-        next.axpy(u_end, &self.gamma_end, 1.0);
-        *next += &self.constant;
+        propagate(
+            self.phi.as_slice(),
+            z.as_slice(),
+            [u_start, u_end],
+            [
+                self.gamma_start.as_slice(),
+                self.gamma_end.as_slice(),
+                self.constant.as_slice(),
+            ],
+            next.as_mut_slice(),
+        );
+    }
+}
+
+/// next = Φ z + γ₀ u₀ + γ₁ u₁ + γ_c with Φ square and stored by columns: Φ z column by column,
+/// as nalgebra's `gemv` sums it, in a kernel whose clones give the same bits (no fused
+/// multiply-add) and which the widest vectors the CPU has run.
+#[apply(crate::lanes::unfused_targets!)]
+fn propagate(phi: &[f64], z: &[f64], u: [f64; 2], gamma: [&[f64]; 3], next: &mut [f64]) {
+    let m = next.len();
+    let (first, rest) = phi.split_at(m);
+    let [start, end, constant] = gamma;
+    for (y, a) in next.iter_mut().zip(first) {
+        *y = a * z[0];
+    }
+    for (column, &zj) in rest.chunks_exact(m).zip(&z[1..]) {
+        for (y, a) in next.iter_mut().zip(column) {
+            *y += a * zj;
+        }
+    }
+    for i in 0..m {
+        next[i] += u[0] * start[i];
+        next[i] += u[1] * end[i];
+        next[i] += constant[i];
     }
 }
 
@@ -936,10 +968,11 @@ impl ContactIntegrator {
         next: &mut DVector<f64>,
     ) -> Result<StepReport, Error> {
         let n = self.n;
-        for i in 0..n {
-            z[i] = self.sigma * x[i];
-            z[n + i] = v[i];
+        let (zx, zv) = z.as_mut_slice().split_at_mut(n);
+        for (zi, xi) in zx.iter_mut().zip(&*x) {
+            *zi = self.sigma * xi;
         }
+        zv[..n].copy_from_slice(v);
         let mut r = if self.systems[regime.index()].is_some() && self.inside(*regime, z.as_slice())
         {
             *regime
@@ -984,15 +1017,16 @@ impl ContactIntegrator {
                 }
             }
         }
-        if !next.iter().all(|v| v.is_finite()) {
+        if !next.as_slice().iter().all(|v| v.is_finite()) {
             return Err(Error::Numerical(
                 "the step would give a non-finite state".into(),
             ));
         }
-        for i in 0..n {
-            x[i] = next[i] / self.sigma;
-            v[i] = next[n + i];
+        let (nx, nv) = next.as_slice().split_at(n);
+        for (xi, zi) in x.iter_mut().zip(nx) {
+            *xi = zi / self.sigma;
         }
+        v.copy_from_slice(&nv[..n]);
         *regime = r;
         report.regime = r;
         report.cushion_force = self.cushion_force(x, v, r);
