@@ -232,11 +232,9 @@ fn runs_side_by_side(
             let u = pieces[l][0].start + g;
             starts[l] = Some(match last_loads[l] {
                 Some((bits, loads)) if bits == u.to_bits() => loads,
-                _ if k == 0 => kernel.loads(&start.x, &start.v, u, None),
-                _ => {
-                    let (x, v) = state.bodies();
-                    lane_loads(x, v, l, u)
-                }
+                // The input jumped: as a run alone, the same state under the new excitation.
+                Some((bits, loads)) => kernel.shifted(&loads, f64::from_bits(bits), u, true),
+                None => kernel.loads(&start.x, &start.v, u, None),
             });
         }
         // A lane split by a breakpoint: its pieces through the modes alone, for the states
@@ -250,8 +248,13 @@ fn runs_side_by_side(
             for (p, piece) in split[l].iter().enumerate() {
                 // A later piece starts where the last ended, from its loads unless the input
                 // jumps there (as a run alone reuses them).
-                if p > 0 && piece.start.to_bits() != split[l][p - 1].end.to_bits() {
-                    from = kernel.loads(&x0[..n], &v0[..n], piece.start, None);
+                let before = if p > 0 {
+                    split[l][p - 1].end
+                } else {
+                    piece.start
+                };
+                if before.to_bits() != piece.start.to_bits() {
+                    from = kernel.shifted(&from, before, piece.start, true);
                 }
                 modes.advance(&mut alone, piece.h, piece.start, piece.end)?;
                 let to = kernel.loads(alone.x(), alone.v(), piece.end, None);

@@ -76,6 +76,20 @@ impl LoadKernel {
         loads
     }
 
+    /// `loads`, taken under the excitation `from`, at the same state under `to`: the values
+    /// do not change, and the rates only where a body is held to the seat. Every free body's
+    /// acceleration changes by `from − to`, which cancels between neighbours, but the pelvis
+    /// strapped to the rigid seat (`rigid`) keeps its acceleration 0, so the lowest level's
+    /// compression acceleration changes by `to − from`.
+    pub fn shifted(&self, loads: &LevelLoads, from: f64, to: f64, rigid: bool) -> LevelLoads {
+        let mut shifted = *loads;
+        if rigid {
+            let j = DISC_COUNT - 1;
+            shifted.rate[j] += (to - from) * self.beta * self.stiffness_over_strength[j];
+        }
+        shifted
+    }
+
     /// [`Self::loads`] at every body's (x, ẋ) (the pelvis 0 when it is strapped to the seat),
     /// written in place.
     pub fn loads_into(

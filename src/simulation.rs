@@ -568,7 +568,13 @@ impl Simulation {
         let previous = self.last_loads.map(|_| last);
         let start_loads = match self.last_loads {
             Some((_, u)) if u == u_start.to_bits() => last,
-            _ => {
+            Some((_, u)) => {
+                // The input jumped: the same state under the new excitation.
+                let rigid = model.options().cushion.is_none();
+                self.start_loads = kernel.shifted(last, f64::from_bits(u), u_start, rigid);
+                &self.start_loads
+            }
+            None => {
                 self.start_loads = loads_of(model, kernel, &state.x, &state.v, u_start);
                 &self.start_loads
             }
