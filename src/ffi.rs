@@ -50,6 +50,7 @@ fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
 
 /// What a call run under [`catch_unwind`] gave: its value, or why it failed (a caught panic is
 /// an internal error).
+#[inline]
 pub(crate) fn caught<T, E: Into<CallError>>(
     result: std::thread::Result<Result<T, E>>,
 ) -> Result<T, CallError> {

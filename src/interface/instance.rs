@@ -208,7 +208,17 @@ impl<S: LogSink> Instance<S> {
     /// cannot be (the initialization failed on them) the read is refused naming the reason
     /// and the earlier error, never answered from a model built for other parameters before
     /// a reset.
+    #[inline]
     pub(super) fn require_values(&mut self) -> Result<(), String> {
+        // Every read asks: the answer without an earlier error is inlined into it.
+        if self.failure.is_none() {
+            return Ok(());
+        }
+        self.require_values_after_error()
+    }
+
+    #[cold]
+    fn require_values_after_error(&mut self) -> Result<(), String> {
         let Some(first) = &self.failure else {
             return Ok(());
         };
