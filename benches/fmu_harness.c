@@ -164,6 +164,11 @@ static void fill_matrix(void) {
     for (int i = 0; i < N; i++) x[i] = 1e-3 * i;
 }
 
+/* The next product's x[k % N] from the last product: dependent on it, and of a bounded size (x
+ * decaying by 10^-3 per product would reach subnormal numbers, which slow the products down
+ * some hundredfold). */
+static double next_x(int k, double y) { return 1e-3 * (1 + k % 7) + 1e-6 * y; }
+
 /* A yardstick: y = A x as a sum of scaled columns (the form the compiler vectorises without
  * reassociating sums); time per product (s) over 2,000 products, each x taken from the last y
  * (a stepper's products depend on each other so). */
@@ -175,7 +180,7 @@ static double matvec_time(void) {
             const double xj = x[j];
             for (int i = 0; i < N; i++) y[i] += a[j * N + i] * xj;
         }
-        x[k % N] = y[(k + 7) % N] * 1e-3;
+        x[k % N] = next_x(k, y[(k + 7) % N]);
     }
     return (now() - t0) / 2000;
 }
@@ -198,7 +203,7 @@ static double blocked_matvec_time(void) {
             }
         }
         __builtin_memcpy(y, sums, sizeof sums);
-        x[k % N] = y[(k + 7) % N] * 1e-3;
+        x[k % N] = next_x(k, y[(k + 7) % N]);
     }
     return (now() - t0) / 2000;
 }
