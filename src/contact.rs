@@ -76,7 +76,6 @@ use nalgebra::{DMatrix, DVector};
 use crate::expm::expm_minus_identity;
 use crate::lti::{SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::{Cushion, SpineModel};
-use crate::simulation::{Simulation, Solver};
 use crate::{Chattering, Error};
 
 /// Most switches located inside one step; a step that needs more is refused.
@@ -292,7 +291,6 @@ pub struct ContactIntegrator {
     /// Largest ‖generator‖₁ of the regimes, which sets the depth of each step size.
     norm: f64,
     gravity: f64,
-    masses: Vec<f64>,
     scratch: [DVector<f64>; 2],
 }
 
@@ -401,8 +399,8 @@ impl Series {
 
 impl ContactIntegrator {
     /// The contact cushion of `model` (which must have a cushion) under `law` (not the linear
-    /// one: that is [`Simulation`]'s exact path). An error if the law's parameters are not
-    /// finite and positive or a regime's system cannot be set up.
+    /// one: that is [`crate::simulation::Simulation`]'s exact path). An error if the law's
+    /// parameters are not finite and positive or a regime's system cannot be set up.
     pub fn new(model: &SpineModel, law: ContactLaw) -> Result<Self, Error> {
         let Some(cushion) = model.options().cushion else {
             return Err(Error::InvalidParameter(
@@ -468,7 +466,6 @@ impl ContactIntegrator {
             systems,
             norm,
             gravity: model.options().gravity,
-            masses,
             scratch: [DVector::zeros(2 * n), DVector::zeros(2 * n)],
         })
     }
@@ -1177,104 +1174,6 @@ impl ContactIntegrator {
                         .into(),
                 ));
             }
-        }
-    }
-}
-
-/// A run of the cushion under its law: the linear cushion on the model's own exact
-/// [`Simulation`] (both options off: unchanged, bit for bit), the contact law on a
-/// [`ContactIntegrator`]. Inputs are seat accelerations; gravity is added here.
-#[derive(Debug, Clone)]
-pub enum CushionRun {
-    /// The linear cushion: today's exact path.
-    Linear(Box<Simulation>),
-    /// The contact law.
-    Contact {
-        /// Its integrator.
-        integrator: Box<ContactIntegrator>,
-        /// Displacements relative to the seat (m).
-        x: Vec<f64>,
-        /// Velocities relative to the seat (m/s).
-        v: Vec<f64>,
-        /// The regime.
-        regime: Regime,
-        /// Time (s).
-        time: f64,
-    },
-}
-
-impl CushionRun {
-    /// The run of `model` (with a cushion) under `law`, at rest in static equilibrium.
-    pub fn new(model: SpineModel, law: ContactLaw) -> Result<Self, Error> {
-        if law.is_linear() {
-            return Ok(Self::Linear(Box::new(Simulation::new(
-                model,
-                Solver::Exact,
-            )?)));
-        }
-        let integrator = ContactIntegrator::new(&model, law)?;
-        let (x, v, regime) = integrator.initial_state()?;
-        Ok(Self::Contact {
-            integrator: Box::new(integrator),
-            x,
-            v,
-            regime,
-            time: 0.0,
-        })
-    }
-
-    /// Advances by `h` with the seat acceleration linear from `a_start` to `a_end`; the report
-    /// of the step (for the linear cushion: no switch, the linear force).
-    pub fn advance(&mut self, h: f64, a_start: f64, a_end: f64) -> Result<StepReport, Error> {
-        match self {
-            Self::Linear(sim) => {
-                sim.advance_continuing(h, a_start, a_end)?;
-                let (x, v) = (&sim.state().x, &sim.state().v);
-                let c = sim.model().options().cushion.expect("a cushion model");
-                let n = x.len();
-                Ok(StepReport {
-                    switches: 0,
-                    switch_times: [0.0; MAX_SWITCHES],
-                    regime: Regime::Contact,
-                    cushion_force: -c.stiffness * x[n - 1] - c.damping * v[n - 1],
-                })
-            }
-            Self::Contact {
-                integrator,
-                x,
-                v,
-                regime,
-                time,
-            } => {
-                let g = integrator.gravity;
-                let report = integrator.advance(x, v, regime, h, a_start + g, a_end + g)?;
-                *time += h;
-                Ok(report)
-            }
-        }
-    }
-
-    /// Displacements and velocities relative to the seat.
-    pub fn state(&self) -> (&[f64], &[f64]) {
-        match self {
-            Self::Linear(sim) => (&sim.state().x, &sim.state().v),
-            Self::Contact { x, v, .. } => (x, v),
-        }
-    }
-
-    /// The regime now.
-    pub fn regime(&self) -> Regime {
-        match self {
-            Self::Linear(_) => Regime::Contact,
-            Self::Contact { regime, .. } => *regime,
-        }
-    }
-
-    /// The masses of the moving bodies (kg).
-    pub fn masses(&self) -> &[f64] {
-        match self {
-            Self::Linear(sim) => sim.model().masses(),
-            Self::Contact { integrator, .. } => &integrator.masses,
         }
     }
 }

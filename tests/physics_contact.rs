@@ -7,9 +7,7 @@
 use std::time::Instant;
 
 use nalgebra::{DMatrix, DVector};
-use spine_ejection::contact::{
-    Bottoming, ContactIntegrator, ContactLaw, CushionRun, MAX_SWITCHES, Regime,
-};
+use spine_ejection::contact::{Bottoming, ContactIntegrator, ContactLaw, MAX_SWITCHES, Regime};
 use spine_ejection::{Cushion, ModelOptions, Simulation, Solver, SpineModel, Subject};
 
 const G: f64 = 9.81;
@@ -593,39 +591,39 @@ fn the_cushion_impulse_equals_the_change_of_the_occupants_momentum() {
 }
 
 #[test]
-fn with_both_options_off_the_cushion_runs_on_todays_exact_path_bit_for_bit() {
-    let model = model(Cushion::VAN_TOEN_MEAN);
-    let a = pulse(&CATAPULT);
-    let mut run = CushionRun::new(model.clone(), ContactLaw::default()).unwrap();
-    assert!(matches!(run, CushionRun::Linear(_)));
-    let mut sim = Simulation::new(model, Solver::Exact).unwrap();
-    let h = 1e-3;
-    for k in 0..300 {
-        let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
-        run.advance(h, a(t0), a(t1)).unwrap();
-        sim.advance_continuing(h, a(t0), a(t1)).unwrap();
-        let (x, v) = run.state();
-        assert_eq!(x, sim.state().x.as_slice());
-        assert_eq!(v, sim.state().v.as_slice());
-    }
-    assert!(ContactIntegrator::new(&SpineModel::paper(), separation()).is_err());
+fn the_contact_integrator_refuses_the_rigid_seat_and_the_linear_cushion() {
+    // The contact law needs a cushion to act on; the linear cushion (both options off) is the
+    // model's own exact path (`Simulation`), whose outputs `physics_pilot` pins bit for bit.
+    let rigid = ContactIntegrator::new(&SpineModel::paper(), separation()).unwrap_err();
+    assert!(
+        rigid.to_string().contains("needs a model with a cushion"),
+        "{rigid}"
+    );
+    let linear =
+        ContactIntegrator::new(&model(Cushion::VAN_TOEN_MEAN), ContactLaw::default()).unwrap_err();
+    assert!(linear.to_string().contains("linear cushion"), "{linear}");
 }
 
 #[test]
 fn separation_that_never_happens_follows_the_linear_cushion() {
-    // A pulse that only pushes: the contact path agrees with today's to rounding.
+    // A pulse that only pushes: the contact path agrees with the linear cushion's to rounding.
+    // The integrator's inputs are seat acceleration plus gravity, the simulation's the seat's.
     let model = model(Cushion::VAN_TOEN_MEAN);
     let a = pulse(&[(0.0, 0.0), (0.05, 10.0), (0.2, 10.0)]);
-    let mut run = CushionRun::new(model.clone(), separation()).unwrap();
+    let mut integrator = ContactIntegrator::new(&model, separation()).unwrap();
+    let (mut x, mut v, mut regime) = integrator.initial_state().unwrap();
     let mut sim = Simulation::new(model, Solver::Exact).unwrap();
+    assert_eq!(regime, Regime::Contact);
     let h = 1e-3;
     let mut worst: f64 = 0.0;
     for k in 0..200 {
         let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
-        let report = run.advance(h, a(t0), a(t1)).unwrap();
+        let report = integrator
+            .advance(&mut x, &mut v, &mut regime, h, a(t0) + G, a(t1) + G)
+            .unwrap();
         assert_eq!(report.switches, 0);
+        assert_eq!(regime, Regime::Contact);
         sim.advance(h, a(t0), a(t1)).unwrap();
-        let (x, _) = run.state();
         let scale = sim.state().x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (p, q) in x.iter().zip(&sim.state().x) {
             worst = worst.max((p - q).abs() / scale);
