@@ -76,6 +76,8 @@ use nalgebra::{DMatrix, DVector};
 use crate::expm::expm_minus_identity;
 use crate::lti::{SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::{Cushion, SpineModel};
+// The law's options are the model's ([`crate::ModelOptions::contact`]); named here as well.
+pub use crate::model::{Bottoming, ContactLaw};
 use crate::{Chattering, Error};
 
 /// Most switches located inside one step; a step that needs more is refused.
@@ -98,47 +100,6 @@ const TAYLOR_TERMS: usize = 20;
 /// Points a cell is sampled at, for the first one outside the regime, when only its screen
 /// flagged.
 const CELL_SAMPLES: usize = 16;
-
-/// Bottoming out of the cushion: extra stiffness beyond a compression.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bottoming {
-    /// Compression (m) beyond which the extra stiffness acts; positive.
-    pub bottom_out: f64,
-    /// Stiffness added beyond `bottom_out` (N/m); positive.
-    pub stiffness: f64,
-}
-
-impl Bottoming {
-    /// `Ok` if both values are finite and positive.
-    pub fn check(&self) -> Result<(), Error> {
-        let ok = |v: f64| v.is_finite() && v > 0.0;
-        if ok(self.bottom_out) && ok(self.stiffness) {
-            Ok(())
-        } else {
-            Err(Error::InvalidParameter(format!(
-                "bottoming needs a finite positive bottom_out and k_bottom, got {:?} m and \
-                 {:?} N/m",
-                self.bottom_out, self.stiffness
-            )))
-        }
-    }
-}
-
-/// Which non-linear parts of the cushion law are on. Both off is the linear cushion.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ContactLaw {
-    /// The cushion only pushes: the pelvis may leave it.
-    pub separation: bool,
-    /// The cushion bottoms out.
-    pub bottoming: Option<Bottoming>,
-}
-
-impl ContactLaw {
-    /// Whether this is the linear cushion (both options off).
-    pub fn is_linear(&self) -> bool {
-        !self.separation && self.bottoming.is_none()
-    }
-}
 
 /// The force of `cushion` on the pelvis (N, positive up) under `law` at compression `delta`
 /// (m) rising at `rate` (m/s): the module's formula, a function of the state alone.

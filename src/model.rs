@@ -7,7 +7,6 @@
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
-use crate::contact::ContactLaw;
 use crate::fracture::disc_strengths;
 use crate::parameter::Parameter;
 use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
@@ -28,6 +27,48 @@ impl Cushion {
         stiffness: 180.5e3,
         damping: 3.13e3,
     };
+}
+
+/// Bottoming out of the cushion: extra stiffness beyond a compression.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bottoming {
+    /// Compression (m) beyond which the extra stiffness acts; positive.
+    pub bottom_out: f64,
+    /// Stiffness added beyond `bottom_out` (N/m); positive.
+    pub stiffness: f64,
+}
+
+impl Bottoming {
+    /// `Ok` if both values are finite and positive.
+    pub fn check(&self) -> Result<(), Error> {
+        let ok = |v: f64| v.is_finite() && v > 0.0;
+        if ok(self.bottom_out) && ok(self.stiffness) {
+            Ok(())
+        } else {
+            Err(Error::InvalidParameter(format!(
+                "bottoming needs a finite positive bottom_out and k_bottom, got {:?} m and \
+                 {:?} N/m",
+                self.bottom_out, self.stiffness
+            )))
+        }
+    }
+}
+
+/// Which non-linear parts of the cushion law are on ([`crate::contact`] solves them). Both off
+/// is the linear cushion.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactLaw {
+    /// The cushion only pushes: the pelvis may leave it.
+    pub separation: bool,
+    /// The cushion bottoms out.
+    pub bottoming: Option<Bottoming>,
+}
+
+impl ContactLaw {
+    /// Whether this is the linear cushion (both options off).
+    pub fn is_linear(&self) -> bool {
+        !self.separation && self.bottoming.is_none()
+    }
 }
 
 /// Extensions beyond the paper; the default is the paper's model. Build it with

@@ -5,8 +5,7 @@
 use std::sync::LazyLock;
 
 use crate::Error;
-use crate::contact::{Bottoming, ContactLaw};
-use crate::model::{Cushion, ModelOptions, SpineModel};
+use crate::model::{Bottoming, ContactLaw, Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
 use crate::occupant::{self, PAPER_BODY_MASS};
 use crate::parameter::{Parameter, SOLVER_EXACT, SOLVER_NEWMARK, Value};
