@@ -45,7 +45,7 @@
 //! it scales as an area, λ².
 
 use crate::dri::DRI_LIMIT;
-use crate::subject::{BODY_COUNT, DISC_COUNT};
+use crate::levels::{BODY_COUNT, DISC_COUNT};
 
 /// Number of vertebrae in the table, C1 to L5.
 pub const VERTEBRA_COUNT: usize = 24;
@@ -158,7 +158,7 @@ pub fn standard_normal_cdf(z: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::subject::{BODY_NAMES, DISC_NAMES};
+    use crate::levels::{BODY_NAMES, DISC_NAMES};
 
     /// The table by hand from the two published numbers, in kN, written out level by level:
     /// 3.022 kN for C1–C7 and T1, then + 0.17 kN per level.

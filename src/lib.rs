@@ -38,6 +38,7 @@ pub mod hermite;
 #[cfg_attr(not(feature = "fmi"), allow(dead_code))]
 pub mod interface;
 pub mod lanes;
+pub mod levels;
 pub mod limits;
 pub mod lti;
 pub mod modal;
@@ -47,6 +48,7 @@ pub mod numerical;
 pub mod occupant;
 pub mod outputs;
 pub mod parameter;
+pub mod parameter_table;
 pub mod parameters;
 pub mod peaks;
 pub mod pulse;

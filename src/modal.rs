@@ -32,11 +32,11 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
 use crate::lanes::{LANES, Lanes, Real, each_index};
+use crate::levels::BODY_COUNT;
 use crate::lti::{Discretization, Invariants, SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::SpineModel;
 use crate::newmark::{Constants, NewmarkParameters, substep_count};
 use crate::pulse::Piece;
-use crate::subject::BODY_COUNT;
 
 /// Rows of a mode-shape column as stored for the products: the 25 or 26 bodies padded with
 /// zeros to a fixed length (a multiple of 4), so that the loops have a constant trip count and

@@ -8,8 +8,9 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::Error;
 use crate::fracture::disc_strengths;
+use crate::levels::{BODY_COUNT, DISC_COUNT};
 use crate::parameter::Parameter;
-use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
+use crate::subject::Subject;
 use crate::tridiagonal::SymmetricTridiagonal;
 
 /// A linear seat cushion (buttock tissue) between the seat and the pelvis.

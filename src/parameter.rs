@@ -1,6 +1,8 @@
-//! The parameter table: every parameter of the model interface declared once, with its name,
-//! unit, declared type, range (from [`crate::limits`]), start value and description. How each
-//! is applied to the model is [`crate::parameters::Parameters::slot`], one exhaustive match.
+//! The identity of every parameter of the model interface: its name, unit, declared type,
+//! range (from [`crate::limits`]), place in the table and the one range check. Its row's start
+//! value and description, which take the model's own values, are [`Parameter::spec`]
+//! ([`crate::parameter_table`]); how each is applied to the model is
+//! [`crate::parameters::Parameters::slot`], one exhaustive match.
 //!
 //! Everything else derives from this table: the FMI variables and both model descriptions
 //! (`src/interface/description.rs`), the interface bindings and get/set, the FMU-state field
@@ -14,10 +16,8 @@
 
 use std::fmt;
 
+use crate::levels::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES};
 use crate::limits::{self, Range};
-use crate::model::Cushion;
-use crate::newmark::NewmarkParameters;
-use crate::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES, PAPER_BODY_MASS, Subject};
 
 /// The `Solver` item `exact`: the exact modal solver.
 pub const SOLVER_EXACT: i32 = 1;
@@ -85,37 +85,6 @@ pub enum Value {
     Integer(i32),
     /// A Boolean.
     Boolean(bool),
-}
-
-/// One row of the table.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Spec {
-    /// The interface name, e.g. `L5_S1.k`, `newmark.step`.
-    pub name: String,
-    /// The unit (that of the declared type), empty when dimensionless.
-    pub unit: &'static str,
-    /// The declared type of the model descriptions, e.g. `Stiffness` or the enumeration
-    /// `Solver`; `None` for a plain Real or Boolean.
-    pub declared_type: Option<&'static str>,
-    /// The range from [`crate::limits`]; `None` for the solver and the cushion switch.
-    pub range: Option<Range>,
-    /// The start value, which also gives the type.
-    pub start: Value,
-    /// One line on what the parameter is.
-    pub description: String,
-}
-
-/// "Head and C1", "L5 and S1 (pelvis)": the two levels disc `disc` joins.
-pub fn between(disc: usize) -> String {
-    let (upper, lower) = DISC_NAMES[disc]
-        .split_once('_')
-        .unwrap_or((DISC_NAMES[disc], ""));
-    let pelvis = if disc + 2 == BODY_COUNT {
-        " (pelvis)"
-    } else {
-        ""
-    };
-    format!("{upper} and {lower}{pelvis}")
 }
 
 /// Position of the first fixed (non-family) parameter in the table.
@@ -287,153 +256,32 @@ impl Parameter {
         }
     }
 
-    /// The parameter's row of the table.
-    pub fn spec(self) -> Spec {
-        let paper = Subject::paper();
-        let newmark = NewmarkParameters::default();
-        let (declared_type, start, description): (Option<&'static str>, Value, String) = match self
-        {
-            Parameter::Stiffness(j) => (
-                Some("Stiffness"),
-                Value::Real(paper.stiffnesses[j]),
-                format!(
-                    "Axial stiffness of the disc between {} (N/m); paper Table II; the reference \
-                     value occupant.mass scales (by lambda)",
-                    between(j)
-                ),
-            ),
-            Parameter::Mass(i) => (
-                Some("Mass"),
-                Value::Real(paper.masses[i]),
-                format!(
-                    "Mass of {} (kg); paper Table I, translational; the reference value \
-                     occupant.mass scales (by lambda^3)",
-                    BODY_NAMES[i]
-                ),
-            ),
-            Parameter::Alpha => (
-                Some("MassDampingCoefficient"),
-                Value::Real(paper.alpha),
-                "Mass-proportional Rayleigh damping coefficient, C = alpha*M + beta*K (1/s); the \
-                 reference value occupant.mass scales (by 1/lambda)"
-                    .into(),
-            ),
-            Parameter::Beta => (
-                Some("StiffnessDampingCoefficient"),
-                Value::Real(paper.beta),
-                "Stiffness-proportional Rayleigh damping coefficient, C = alpha*M + beta*K (s); \
-                 the reference value occupant.mass scales (by lambda)"
-                    .into(),
-            ),
-            Parameter::Solver => (
-                Some("Solver"),
-                Value::Integer(SOLVER_EXACT),
-                "Integrator of the spine equations: exact (matrix exponential, exact for a \
-                 piecewise-linear input) or newmark (Newmark-beta, sub-stepped to newmark.step). \
-                 Co-Simulation only: in Model Exchange the importer's integrator advances the \
-                 states, so it has no effect there"
-                    .into(),
-            ),
-            Parameter::NewmarkStep => (
-                Some("Time"),
-                Value::Real(DEFAULT_NEWMARK_STEP),
-                "Largest internal step of the Newmark integrator (s); each communication step is \
-                 split evenly"
-                    .into(),
-            ),
-            Parameter::NewmarkGamma => (
-                None,
-                Value::Real(newmark.gamma),
-                "Newmark gamma (0.5 with beta 0.25: average acceleration, unconditionally stable)"
-                    .into(),
-            ),
-            Parameter::NewmarkBeta => (
-                None,
-                Value::Real(newmark.beta),
-                "Newmark beta, 0 < beta <= 0.5".into(),
-            ),
-            Parameter::Cushion => (
-                None,
-                Value::Boolean(false),
-                "Seat cushion option: a spring-damper between seat and pelvis, making the pelvis a \
-                 moving body"
-                    .into(),
-            ),
-            Parameter::CushionStiffness => (
-                Some("Stiffness"),
-                Value::Real(Cushion::VAN_TOEN_MEAN.stiffness),
-                "Cushion (buttock tissue) stiffness, used when cushion = true (N/m); Van Toen et \
-                 al. 2012 mean"
-                    .into(),
-            ),
-            Parameter::CushionDamping => (
-                Some("Damping"),
-                Value::Real(Cushion::VAN_TOEN_MEAN.damping),
-                "Cushion (buttock tissue) damping, used when cushion = true (N.s/m); Van Toen et \
-                 al. 2012 mean"
-                    .into(),
-            ),
-            Parameter::Gravity => (
-                Some("Acceleration"),
-                Value::Real(0.0),
-                "Gravity along the spine (m/s2), >= 0: 0 as in the paper, 9.80665 for a pilot \
-                 seated in 1 g; the model starts from the static equilibrium under it"
-                    .into(),
-            ),
-            Parameter::OccupantMass => (
-                Some("Mass"),
-                Value::Real(PAPER_BODY_MASS),
-                format!(
-                    "Whole-body mass of the occupant (kg); at initialization the reference subject \
-                     (<body>.m, <disc>.k, alpha, beta: a person of {PAPER_BODY_MASS} kg, the \
-                     paper's subject as a 50th-percentile male) is scaled to it with lambda = \
-                     (occupant.mass/{PAPER_BODY_MASS})^(1/3): masses by lambda^3, stiffnesses and \
-                     beta by lambda, alpha by 1/lambda (Hybrid III scaling; 49.1 kg is the \
-                     5th-percentile female, 101.3 kg the 95th-percentile male). The start value \
-                     leaves the reference values unchanged."
-                ),
-            ),
-            Parameter::CushionSeparation => (
-                None,
-                Value::Boolean(false),
-                "Cushion contact: the cushion only pushes, so the occupant leaves it when its \
-                 force k*delta + c*delta_dot would pull, and lands again (used with cushion = \
-                 true; Co-Simulation locates lift-off and landing inside the step, Model \
-                 Exchange reports them as state events; the Newmark solver refuses it)"
-                    .into(),
-            ),
-            Parameter::CushionBottoming => (
-                None,
-                Value::Boolean(false),
-                "Cushion bottoming: past a compression of cushion.bottom_out the stiffness \
-                 cushion.k_bottom is added (used with cushion = true; Co-Simulation locates \
-                 bottoming inside the step, Model Exchange reports it as a state event; the \
-                 Newmark solver refuses it)"
-                    .into(),
-            ),
-            Parameter::CushionBottomOut => (
-                Some("Compression"),
-                Value::Real(DEFAULT_BOTTOM_OUT),
-                "Cushion compression past which it bottoms out (m), used with cushion.bottoming"
-                    .into(),
-            ),
-            Parameter::CushionBottomStiffness => (
-                Some("Stiffness"),
-                Value::Real(DEFAULT_K_BOTTOM),
-                "Stiffness added to the cushion past cushion.bottom_out (N/m), used with \
-                 cushion.bottoming"
-                    .into(),
-            ),
-            Parameter::SeatAcceleration => (
-                Some("Acceleration"),
-                Value::Real(0.0),
-                "Vertical acceleration of the seat, positive up (+Gz, eyeballs down), m/s2; the \
-                 occupant is strapped to it. With gravity > 0 it is the acceleration on top of \
-                 the 1 g static state."
-                    .into(),
-            ),
-        };
-        let unit = match declared_type {
+    /// The declared type of the model descriptions, e.g. `Stiffness` or the enumeration
+    /// `Solver`; `None` for a plain Real or Boolean. Exhaustive.
+    pub const fn declared_type(self) -> Option<&'static str> {
+        Some(match self {
+            Parameter::Stiffness(_)
+            | Parameter::CushionStiffness
+            | Parameter::CushionBottomStiffness => "Stiffness",
+            Parameter::Mass(_) | Parameter::OccupantMass => "Mass",
+            Parameter::Alpha => "MassDampingCoefficient",
+            Parameter::Beta => "StiffnessDampingCoefficient",
+            Parameter::Solver => "Solver",
+            Parameter::NewmarkStep => "Time",
+            Parameter::CushionDamping => "Damping",
+            Parameter::Gravity | Parameter::SeatAcceleration => "Acceleration",
+            Parameter::CushionBottomOut => "Compression",
+            Parameter::NewmarkGamma
+            | Parameter::NewmarkBeta
+            | Parameter::Cushion
+            | Parameter::CushionSeparation
+            | Parameter::CushionBottoming => return None,
+        })
+    }
+
+    /// The unit, that of the declared type; empty when dimensionless.
+    pub fn unit(self) -> &'static str {
+        match self.declared_type() {
             Some("Stiffness") => "N/m",
             Some("Mass") => "kg",
             Some("MassDampingCoefficient") => "1/s",
@@ -442,14 +290,6 @@ impl Parameter {
             Some("Acceleration") => "m/s2",
             Some("Compression") => "m",
             _ => "",
-        };
-        Spec {
-            name: self.name(),
-            unit,
-            declared_type,
-            range: self.range(),
-            start,
-            description,
         }
     }
 }
@@ -478,11 +318,6 @@ mod tests {
             assert_eq!(p.index(), Some(k), "{p:?}");
             assert_eq!(Parameter::parse(&p.name()), Some(*p), "{p:?}");
             assert!(names.insert(p.name()), "{p:?}");
-            let spec = p.spec();
-            assert_eq!(spec.name, p.name());
-            if let (Some(range), Value::Real(x)) = (spec.range, spec.start) {
-                assert!(range.contains(x), "{} start {x}", spec.name);
-            }
         }
         assert_eq!(Parameter::at(Parameter::COUNT), None);
         assert_eq!(Parameter::SeatAcceleration.index(), None);

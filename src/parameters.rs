@@ -5,12 +5,13 @@
 use std::sync::LazyLock;
 
 use crate::Error;
+use crate::levels::{BODY_COUNT, DISC_COUNT};
 use crate::model::{Bottoming, ContactLaw, Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
 use crate::occupant::{self, PAPER_BODY_MASS};
 use crate::parameter::{Parameter, SOLVER_EXACT, SOLVER_NEWMARK, Value};
 use crate::simulation::{Simulation, Solver};
-use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
+use crate::subject::Subject;
 
 /// The value of every parameter of the table.
 #[derive(Debug, Clone, PartialEq)]
@@ -223,7 +224,7 @@ impl Parameters {
                     self.occupant_mass,
                     parameter.name(),
                     self.real(parameter).unwrap_or(f64::NAN),
-                    parameter.spec().unit,
+                    parameter.unit(),
                     range.min,
                     range.max
                 )),

@@ -6,6 +6,7 @@ use crate::Error;
 use crate::contact::{self, ContactIntegrator, Regime};
 use crate::dri::DriModel;
 use crate::fracture::spinal_injury_probability;
+use crate::levels::{BODY_COUNT, DISC_COUNT};
 use crate::lti::ExactIntegrator;
 use crate::modal::{ModalIntegrator, ModalState};
 use crate::model::SpineModel;
@@ -14,7 +15,6 @@ use crate::outputs::{OutputSlots, Outputs, Running};
 use crate::parameter::Parameter;
 use crate::pulse::{Pulse, Sampling};
 use crate::risk::{LevelLoads, LoadKernel, MAX_PIECES, RiskPeak, track_risk};
-use crate::subject::{BODY_COUNT, DISC_COUNT};
 
 /// How the spine's equations are integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -12,8 +12,8 @@
 use crate::dri::{DRI_OMEGA, DRI_ZETA};
 use crate::limits::Range;
 use crate::outputs::Quantity;
-use crate::parameter::{Parameter, between};
 use crate::subject::{BODY_COUNT, BODY_NAMES};
+use crate::{levels::between, parameter::Parameter};
 
 use super::types::{Causality, Kind, Start, Variability, Variable};
 use super::units::unit_of;
