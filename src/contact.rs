@@ -76,7 +76,8 @@ use nalgebra::{DMatrix, DVector};
 use crate::expm::expm_minus_identity;
 use crate::lti::{SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::{Cushion, SpineModel};
-use crate::simulation::{Simulation, Solver};
+// The law's options are the model's ([`crate::ModelOptions::contact`]); named here as well.
+pub use crate::model::{Bottoming, ContactLaw};
 use crate::{Chattering, Error};
 
 /// Most switches located inside one step; a step that needs more is refused.
@@ -99,47 +100,6 @@ const TAYLOR_TERMS: usize = 20;
 /// Points a cell is sampled at, for the first one outside the regime, when only its screen
 /// flagged.
 const CELL_SAMPLES: usize = 16;
-
-/// Bottoming out of the cushion: extra stiffness beyond a compression.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bottoming {
-    /// Compression (m) beyond which the extra stiffness acts; positive.
-    pub bottom_out: f64,
-    /// Stiffness added beyond `bottom_out` (N/m); positive.
-    pub stiffness: f64,
-}
-
-impl Bottoming {
-    /// `Ok` if both values are finite and positive.
-    pub fn check(&self) -> Result<(), Error> {
-        let ok = |v: f64| v.is_finite() && v > 0.0;
-        if ok(self.bottom_out) && ok(self.stiffness) {
-            Ok(())
-        } else {
-            Err(Error::InvalidParameter(format!(
-                "bottoming needs a finite positive bottom_out and k_bottom, got {:?} m and \
-                 {:?} N/m",
-                self.bottom_out, self.stiffness
-            )))
-        }
-    }
-}
-
-/// Which non-linear parts of the cushion law are on. Both off is the linear cushion.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ContactLaw {
-    /// The cushion only pushes: the pelvis may leave it.
-    pub separation: bool,
-    /// The cushion bottoms out.
-    pub bottoming: Option<Bottoming>,
-}
-
-impl ContactLaw {
-    /// Whether this is the linear cushion (both options off).
-    pub fn is_linear(&self) -> bool {
-        !self.separation && self.bottoming.is_none()
-    }
-}
 
 /// The force of `cushion` on the pelvis (N, positive up) under `law` at compression `delta`
 /// (m) rising at `rate` (m/s): the module's formula, a function of the state alone.
@@ -292,7 +252,6 @@ pub struct ContactIntegrator {
     /// Largest ‖generator‖₁ of the regimes, which sets the depth of each step size.
     norm: f64,
     gravity: f64,
-    masses: Vec<f64>,
     scratch: [DVector<f64>; 2],
 }
 
@@ -401,8 +360,8 @@ impl Series {
 
 impl ContactIntegrator {
     /// The contact cushion of `model` (which must have a cushion) under `law` (not the linear
-    /// one: that is [`Simulation`]'s exact path). An error if the law's parameters are not
-    /// finite and positive or a regime's system cannot be set up.
+    /// one: that is [`crate::simulation::Simulation`]'s exact path). An error if the law's
+    /// parameters are not finite and positive or a regime's system cannot be set up.
     pub fn new(model: &SpineModel, law: ContactLaw) -> Result<Self, Error> {
         let Some(cushion) = model.options().cushion else {
             return Err(Error::InvalidParameter(
@@ -468,7 +427,6 @@ impl ContactIntegrator {
             systems,
             norm,
             gravity: model.options().gravity,
-            masses,
             scratch: [DVector::zeros(2 * n), DVector::zeros(2 * n)],
         })
     }
@@ -1177,104 +1135,6 @@ impl ContactIntegrator {
                         .into(),
                 ));
             }
-        }
-    }
-}
-
-/// A run of the cushion under its law: the linear cushion on the model's own exact
-/// [`Simulation`] (both options off: unchanged, bit for bit), the contact law on a
-/// [`ContactIntegrator`]. Inputs are seat accelerations; gravity is added here.
-#[derive(Debug, Clone)]
-pub enum CushionRun {
-    /// The linear cushion: today's exact path.
-    Linear(Box<Simulation>),
-    /// The contact law.
-    Contact {
-        /// Its integrator.
-        integrator: Box<ContactIntegrator>,
-        /// Displacements relative to the seat (m).
-        x: Vec<f64>,
-        /// Velocities relative to the seat (m/s).
-        v: Vec<f64>,
-        /// The regime.
-        regime: Regime,
-        /// Time (s).
-        time: f64,
-    },
-}
-
-impl CushionRun {
-    /// The run of `model` (with a cushion) under `law`, at rest in static equilibrium.
-    pub fn new(model: SpineModel, law: ContactLaw) -> Result<Self, Error> {
-        if law.is_linear() {
-            return Ok(Self::Linear(Box::new(Simulation::new(
-                model,
-                Solver::Exact,
-            )?)));
-        }
-        let integrator = ContactIntegrator::new(&model, law)?;
-        let (x, v, regime) = integrator.initial_state()?;
-        Ok(Self::Contact {
-            integrator: Box::new(integrator),
-            x,
-            v,
-            regime,
-            time: 0.0,
-        })
-    }
-
-    /// Advances by `h` with the seat acceleration linear from `a_start` to `a_end`; the report
-    /// of the step (for the linear cushion: no switch, the linear force).
-    pub fn advance(&mut self, h: f64, a_start: f64, a_end: f64) -> Result<StepReport, Error> {
-        match self {
-            Self::Linear(sim) => {
-                sim.advance_continuing(h, a_start, a_end)?;
-                let (x, v) = (&sim.state().x, &sim.state().v);
-                let c = sim.model().options().cushion.expect("a cushion model");
-                let n = x.len();
-                Ok(StepReport {
-                    switches: 0,
-                    switch_times: [0.0; MAX_SWITCHES],
-                    regime: Regime::Contact,
-                    cushion_force: -c.stiffness * x[n - 1] - c.damping * v[n - 1],
-                })
-            }
-            Self::Contact {
-                integrator,
-                x,
-                v,
-                regime,
-                time,
-            } => {
-                let g = integrator.gravity;
-                let report = integrator.advance(x, v, regime, h, a_start + g, a_end + g)?;
-                *time += h;
-                Ok(report)
-            }
-        }
-    }
-
-    /// Displacements and velocities relative to the seat.
-    pub fn state(&self) -> (&[f64], &[f64]) {
-        match self {
-            Self::Linear(sim) => (&sim.state().x, &sim.state().v),
-            Self::Contact { x, v, .. } => (x, v),
-        }
-    }
-
-    /// The regime now.
-    pub fn regime(&self) -> Regime {
-        match self {
-            Self::Linear(_) => Regime::Contact,
-            Self::Contact { regime, .. } => *regime,
-        }
-    }
-
-    /// The masses of the moving bodies (kg).
-    pub fn masses(&self) -> &[f64] {
-        match self {
-            Self::Linear(sim) => sim.model().masses(),
-            Self::Contact { integrator, .. } => &integrator.masses,
         }
     }
 }
