@@ -153,20 +153,17 @@ static double clock_cost(void) {
     return total / STEPS;
 }
 
-/* A dense 50x50 A stored by columns, its columns padded to 56 rows (7 vectors of 8), and x. */
-enum { N = 50, PADDED_ROWS = 56 };
-static double a[N * N], a_padded[N * PADDED_ROWS], x[N], y[PADDED_ROWS];
+/* A dense 50x50 A stored by columns, and x. */
+enum { N = 50 };
+static double a[N * N], x[N], y[N];
 
 static void fill_matrix(void) {
     for (int i = 0; i < N * N; i++) a[i] = 1.0 / (1 + i % 97);
-    for (int j = 0; j < N; j++)
-        for (int i = 0; i < PADDED_ROWS; i++) a_padded[j * PADDED_ROWS + i] = i < N ? a[j * N + i] : 0;
     for (int i = 0; i < N; i++) x[i] = 1e-3 * i;
 }
 
 /* The next product's x[k % N] from the last product: dependent on it, and of a bounded size (x
- * decaying by 10^-3 per product would reach subnormal numbers, which slow the products down
- * some hundredfold). */
+ * decaying by 10^-3 per product would reach subnormal numbers). */
 static double next_x(int k, double y) { return 1e-3 * (1 + k % 7) + 1e-6 * y; }
 
 /* A yardstick: y = A x as a sum of scaled columns (the form the compiler vectorises without
@@ -180,29 +177,6 @@ static double matvec_time(void) {
             const double xj = x[j];
             for (int i = 0; i < N; i++) y[i] += a[j * N + i] * xj;
         }
-        x[k % N] = next_x(k, y[(k + 7) % N]);
-    }
-    return (now() - t0) / 2000;
-}
-
-/* The other yardstick, the fastest form this harness knows: the sums of all 50 rows held in 7
- * registers of 8 doubles (the compiler's vector extension: zmm with AVX-512, pairs of ymm with
- * AVX2) while the padded columns stream once. */
-typedef double Vector8 __attribute__((vector_size(64)));
-static double blocked_matvec_time(void) {
-    enum { BLOCKS = PADDED_ROWS / 8 };
-    double t0 = now();
-    for (int k = 0; k < 2000; k++) {
-        Vector8 sums[BLOCKS] = {{0}};
-        for (int j = 0; j < N; j++) {
-            const double *column = a_padded + j * PADDED_ROWS;
-            for (int b = 0; b < BLOCKS; b++) {
-                Vector8 rows;
-                __builtin_memcpy(&rows, column + 8 * b, sizeof rows);
-                sums[b] += rows * x[j];
-            }
-        }
-        __builtin_memcpy(y, sums, sizeof sums);
         x[k % N] = next_x(k, y[(k + 7) % N]);
     }
     return (now() - t0) / 2000;
@@ -263,9 +237,8 @@ int main(int argc, char **argv) {
         fmu = &fmus[l];
         instances[l] = start(guids[l], solver_vr, 1);
     }
-    enum { ROWS = 8, CLOCK = ROWS };
+    enum { ROWS = 7, CLOCK = ROWS };
     const char *what[ROWS] = {
-        "dense 50x50 matrix-vector product, register-blocked (C)",
         "dense 50x50 matrix-vector product, plain loop (C)",
         "exact: SetReal + DoStep + GetReal of every output",
         "exact: SetReal + DoStep",
@@ -285,7 +258,6 @@ int main(int argc, char **argv) {
             fmu = &fmus[l];
             Component c = instances[l];
             double seconds[ROWS + 1] = {
-                blocked_matvec_time(),
                 matvec_time(),
                 step_time(c, input, outputs, n, solver_vr, 1, 1),
                 step_time(c, input, outputs, 0, solver_vr, 1, 1),
@@ -302,8 +274,8 @@ int main(int argc, char **argv) {
     for (int l = 0; l < libraries; l++) {
         fmu = &fmus[l];
         fmu->free_instance(instances[l]);
+        best[l][5] -= best[l][CLOCK];
         best[l][6] -= best[l][CLOCK];
-        best[l][7] -= best[l][CLOCK];
     }
     printf("%-58s %10s %8s", "operation (h = 1 ms, best of 1000 runs of 0.5 s)", "ns", "ratio");
     printf(baseline ? " %10s %8s\n" : "\n", "baseline", "/ base");
@@ -313,7 +285,7 @@ int main(int argc, char **argv) {
             printf(" %10.1f %8.2f", best[1][i] * 1e9, best[0][i] / best[1][i]);
         printf("\n");
     }
-    printf("(%zu outputs; ratio: to the register-blocked product of this run; C at -O3 "
+    printf("(%zu outputs; ratio: to the product of this run; C at -O3 "
            "-march=native)\n", n);
     return 0;
 }
