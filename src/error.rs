@@ -1,7 +1,7 @@
 //! The errors of the core.
 
 use crate::numerical::NumericalError;
-use crate::parameter::Parameter;
+use crate::parameter::OutOfRange;
 
 /// Errors of the core; each message names what was wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -24,17 +24,9 @@ pub enum Error {
     /// A state to restore that does not fit the model (wrong sizes) or holds a non-finite value.
     #[error("invalid state: {0}")]
     InvalidState(String),
-    /// A ranged parameter or the input outside its range from [`crate::limits`]; the front end may
-    /// name `parameter` in its own convention.
-    #[error("{parameter} = {value:?} is outside its range [{:?}, {:?}]", range.min, range.max)]
-    OutOfRange {
-        /// The parameter or input that is out of range.
-        parameter: Parameter,
-        /// The value it was given, in its SI unit.
-        value: f64,
-        /// The range it must lie in.
-        range: crate::limits::Range,
-    },
+    /// A ranged parameter or the input outside its range ([`crate::parameter::Parameter::check`]).
+    #[error(transparent)]
+    OutOfRange(#[from] OutOfRange),
     /// The numerics could not deliver a trustworthy result (a discretisation failed its own
     /// check, or a step would have produced a non-finite value); the state is unchanged.
     #[error("numerical failure: {0}")]

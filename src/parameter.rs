@@ -90,6 +90,19 @@ pub enum Value {
 /// Position of the first fixed (non-family) parameter in the table.
 const FIXED: usize = DISC_COUNT + BODY_COUNT;
 
+/// A ranged parameter or the input outside its range from [`crate::limits`]; the front end may
+/// name `parameter` in its own convention.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("{parameter} = {value:?} is outside its range [{:?}, {:?}]", range.min, range.max)]
+pub struct OutOfRange {
+    /// The parameter or input that is out of range.
+    pub parameter: Parameter,
+    /// The value it was given, in its SI unit.
+    pub value: f64,
+    /// The range it must lie in.
+    pub range: Range,
+}
+
 impl Parameter {
     /// Number of parameters in the table.
     pub const COUNT: usize = FIXED + 15;
@@ -245,9 +258,9 @@ impl Parameter {
 
     /// The one range check: `Ok` if `value` lies in the parameter's range, else the structured
     /// error, which each front end names in its own terms.
-    pub fn check(self, value: f64) -> Result<(), crate::Error> {
+    pub fn check(self, value: f64) -> Result<(), OutOfRange> {
         match self.range() {
-            Some(range) if !range.contains(value) => Err(crate::Error::OutOfRange {
+            Some(range) if !range.contains(value) => Err(OutOfRange {
                 parameter: self,
                 value,
                 range,

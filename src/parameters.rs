@@ -9,7 +9,7 @@ use crate::levels::{BODY_COUNT, DISC_COUNT};
 use crate::model::{Bottoming, ContactLaw, Cushion, ModelOptions, SpineModel};
 use crate::newmark::NewmarkParameters;
 use crate::occupant::{self, PAPER_BODY_MASS};
-use crate::parameter::{Parameter, SOLVER_EXACT, SOLVER_NEWMARK, Value};
+use crate::parameter::{OutOfRange, Parameter, SOLVER_EXACT, SOLVER_NEWMARK, Value};
 use crate::simulation::{Simulation, Solver};
 use crate::subject::Subject;
 
@@ -214,11 +214,11 @@ impl Parameters {
     pub fn occupant(&self) -> Result<Subject, Error> {
         occupant::scale(&self.subject, self.reference_body_mass, self.occupant_mass).map_err(|e| {
             match e {
-                Error::OutOfRange {
+                Error::OutOfRange(OutOfRange {
                     parameter,
                     value,
                     range,
-                } => Error::InvalidParameter(format!(
+                }) => Error::InvalidParameter(format!(
                     "occupant.mass = {:?} kg scales {} = {:?} to {value:?} {}, outside its range \
                      [{:?}, {:?}]",
                     self.occupant_mass,

@@ -155,7 +155,7 @@ impl Subject {
             Parameter::Stiffness(j).check(k)?;
         }
         Parameter::Alpha.check(self.alpha)?;
-        Parameter::Beta.check(self.beta)
+        Ok(Parameter::Beta.check(self.beta)?)
     }
 
     /// Mass of body `i` and everything above it (kg).

@@ -7,6 +7,7 @@ use spine_ejection::dri::{DRI_ZETA, dri_of};
 use spine_ejection::limits::{self, NEWMARK_MAX_SUBSTEPS};
 use spine_ejection::model::STANDARD_GRAVITY;
 use spine_ejection::newmark::NewmarkParameters;
+use spine_ejection::parameter::OutOfRange;
 use spine_ejection::subject::{BODY_COUNT, DISC_COUNT};
 use spine_ejection::{
     Cushion, Error, History, ModelOptions, Parameter, Pulse, Quantity, Simulation, Solver,
@@ -234,9 +235,9 @@ fn out_of_range_values_are_refused_naming_the_parameter() {
     let out_of_range = |e: Error, expected: Parameter, name: &str| {
         assert!(e.to_string().contains(name), "{e}");
         match e {
-            Error::OutOfRange {
+            Error::OutOfRange(OutOfRange {
                 parameter, range, ..
-            } => {
+            }) => {
                 assert_eq!(parameter, expected);
                 assert_eq!(Some(range), expected.range());
             }

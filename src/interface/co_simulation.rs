@@ -127,7 +127,7 @@ impl<S: LogSink> Instance<S> {
             let message = Parameter::SeatAcceleration
                 .check(a_end)
                 .err()
-                .map_or_else(String::new, |e| parameters::message(&e));
+                .map_or_else(String::new, |e| parameters::message(&e.into()));
             return Ok(self.input_warning(&format!("by the step's end, {message}")));
         }
         Ok(Status::Ok)

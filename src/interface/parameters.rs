@@ -3,6 +3,7 @@
 
 use crate::Error;
 use crate::limits::Range;
+use crate::parameter::OutOfRange;
 use crate::simulation::Simulation;
 
 pub use crate::parameters::Parameters;
@@ -14,11 +15,11 @@ use super::variables::by_name;
 #[cold]
 pub(crate) fn message(error: &Error) -> String {
     match error {
-        Error::OutOfRange {
+        Error::OutOfRange(OutOfRange {
             parameter,
             value,
             range,
-        } => match by_name(&parameter.name()) {
+        }) => match by_name(&parameter.name()) {
             Some(variable) => out_of_range(&variable.name, variable.unit, *range, *value),
             None => error.to_string(),
         },

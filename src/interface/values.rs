@@ -262,13 +262,13 @@ impl<S: LogSink> Instance<S> {
                 }
                 Binding::SeatAcceleration => {
                     if let Err(e) = Parameter::SeatAcceleration.check(x) {
-                        implausible = Some(parameters::message(&e));
+                        implausible = Some(parameters::message(&e.into()));
                     }
                 }
                 // The one range check, named in the interface's terms.
                 Binding::Parameter(p) => {
                     if let Some(Err(e)) = p.range().map(|_| p.check(x)) {
-                        return Err(parameters::message(&e).into());
+                        return Err(parameters::message(&e.into()).into());
                     }
                 }
                 _ => {}
