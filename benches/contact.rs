@@ -22,8 +22,8 @@ fn model() -> SpineModel {
     SpineModel::new(Subject::paper(), options).unwrap()
 }
 
+/// The cushion's published defaults (bottoming out at 30 mm, 1 MN/m beyond).
 fn law() -> ContactLaw {
-    // Bottoming placeholders (the defaults come from published data later).
     ContactLaw {
         separation: true,
         bottoming: Some(Bottoming {
@@ -95,7 +95,23 @@ fn steps(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // As the FMU steps: the DRI, the risks' peak and the cushion force with the state.
+    let mut contact = Simulation::new(contact_model(), Solver::Exact).unwrap();
+    contact.advance(H, 0.0, 0.0).unwrap();
+    group.bench_function(
+        "contact cushion, no switch, the whole simulation step",
+        |b| b.iter(|| contact.advance(H, black_box(0.0), 0.0).unwrap()),
+    );
     group.finish();
+}
+
+/// [`model`] with the contact law.
+fn contact_model() -> SpineModel {
+    let options = ModelOptions {
+        contact: law(),
+        ..*model().options()
+    };
+    SpineModel::new(Subject::paper(), options).unwrap()
 }
 
 fn runs(c: &mut Criterion) {

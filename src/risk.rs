@@ -160,6 +160,11 @@ pub struct RiskPeak {
     pub level: Option<usize>,
 }
 
+/// How far (relative) an interpolant must turn above its ends for the step to be taken in
+/// pieces: far above rounding, so that a level at rest (its rates rounding noise, its value the
+/// peak) is not replayed step after step, and far below any error that matters.
+const TURN: f64 = 1e-10;
+
 /// (4/27)·h·(|ẏ₀| + |ẏ₁|) bounds how far a cubic Hermite interpolant rises above its larger
 /// end over a step of h.
 const RISE: f64 = 4.0 / 27.0;
@@ -203,9 +208,9 @@ impl RiskPeak {
     /// |ẏ₁|) on its cubic Hermite interpolant can exceed the peak so far, so that most steps
     /// cost one pass over the ends. The ends cannot tell the peak in two cases:
     ///
-    /// - The interpolant turns inside the step above both ends and the peak so far: its peak is
-    ///   then only as good as the interpolant, poor where the motion is not smooth inside the
-    ///   step (a contact switch).
+    /// - The interpolant turns inside the step above both ends (by more than 10⁻¹⁰ of its
+    ///   peak) and the peak so far: its peak is then only as good as the interpolant, poor where
+    ///   the motion is not smooth inside the step (a contact switch).
     /// - The input jumped at the step's start. That excites the chain's fast overdamped modes
     ///   (time constants of about 1/(β ω²), 0.1 ms for the paper's subject), which a cubic over
     ///   the whole step cannot follow: the level's rate jumps from `previous`, then relaxes
@@ -246,7 +251,7 @@ impl RiskPeak {
                 high
             } else {
                 let peak = hermite_max(y0, d0, y1, d1, h);
-                if peak > self.max && peak > high {
+                if peak > self.max && peak - high > TURN * peak {
                     *self = before;
                     return false;
                 }
@@ -331,5 +336,42 @@ pub(crate) fn track_risk(
     for loads in between.iter().chain([end]) {
         risk.advance(piece, from, loads);
         from = loads;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Loads of every level at `value` with the rates `rate`.
+    fn loads(value: f64, rate: [f64; DISC_COUNT]) -> LevelLoads {
+        LevelLoads {
+            value: [value; DISC_COUNT],
+            rate,
+        }
+    }
+
+    #[test]
+    fn a_spine_at_rest_is_decided_from_the_ends_and_a_real_turn_is_not() {
+        // At rest on the cushion: the values are the static peak, the rates rounding noise of
+        // either sign (a cubic through them turns 10⁻¹⁷ above its ends). Replaying such a step
+        // in pieces, step after step, made a resting Simulation 14× slower.
+        let noise = std::array::from_fn(|j| if j % 2 == 0 { 3e-13 } else { -2e-13 });
+        let mut peak = RiskPeak {
+            max: 0.4,
+            level: Some(3),
+        };
+        let (start, end) = (loads(0.4, noise), loads(0.4, noise.map(|r| -r)));
+        assert!(peak.advance_from_ends(1e-3, &start, &end, Some(&start)));
+        assert!((peak.max - 0.4).abs() < 1e-15, "{:?}", peak.max);
+        // A level that rises and falls inside the step (rates ±10/s, a turn of 2.5·10⁻³ over
+        // 1 ms) is taken in pieces.
+        let (start, end) = (
+            loads(0.4, [10.0; DISC_COUNT]),
+            loads(0.4, [-10.0; DISC_COUNT]),
+        );
+        let before = peak;
+        assert!(!peak.advance_from_ends(1e-3, &start, &end, Some(&start)));
+        assert_eq!(peak, before, "left as it was for the pieces");
     }
 }
