@@ -344,8 +344,9 @@ impl Gen {
         }
     }
 
-    /// SetBoolean on the cushion (settable only before initialization); `hostile` are the
-    /// values the version's Boolean type can hold.
+    /// SetBoolean on one Boolean parameter (the cushion, its separation or its bottoming;
+    /// settable only before initialization); `hostile` are the values the version's Boolean
+    /// type can hold.
     fn set_booleans<T: Copy>(
         &mut self,
         settable: bool,
@@ -355,7 +356,7 @@ impl Gen {
         if self.valid {
             let n = settable as usize;
             (
-                Buf::of(vec![vr("cushion")]),
+                Buf::of(vec![self.rng.pick(&parameters_boolean())]),
                 Buf::of(vec![valid[self.rng.below(2)]]),
                 n,
             )
@@ -1286,6 +1287,15 @@ fn parameters_real() -> Vec<(u32, f64)> {
             Some(spine_ejection::fmi2::interface::Start::Real(x)) => Some((v.value_reference, x)),
             _ => None,
         })
+        .collect()
+}
+
+/// Every Boolean parameter's value reference.
+fn parameters_boolean() -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.kind == Kind::Boolean)
+        .map(|v| v.value_reference)
         .collect()
 }
 
