@@ -656,6 +656,16 @@ impl ModalLanes {
         };
         (x, v)
     }
+
+    /// [`Self::bodies`] as they were before the last step, which wrote the other point and
+    /// flipped (meaningless before the first step).
+    pub(crate) fn bodies_before(&self) -> (&[Lanes; BODY_COUNT], &[Lanes; BODY_COUNT]) {
+        let point = &self.points[1 - self.current];
+        let (Some(x), Some(v)) = (point.x.first_chunk(), point.v.first_chunk()) else {
+            unreachable!("the padded layout holds every body")
+        };
+        (x, v)
+    }
 }
 
 impl ModalIntegrator {

@@ -219,31 +219,25 @@ fn runs_side_by_side(
                 injury[l] = (dri_max[l], spinal_injury_probability(dri_max[l]));
             }
         }
-        // The levels' loads at each lane's start, and its state, as a run alone takes them.
-        let mut starts = [None; LANES];
-        let mut start_states = [([0.0; BODY_COUNT], [0.0; BODY_COUNT]); LANES];
-        for l in 0..LANES {
-            start_states[l] = if k == 0 {
-                (start_x, start_v)
-            } else {
-                let (x, v) = state.bodies();
-                lane_state(x, v, l)
-            };
-            let u = pieces[l][0].start + g;
-            starts[l] = Some(match last_loads[l] {
-                Some((bits, loads)) if bits == u.to_bits() => loads,
-                // The input jumped: as a run alone, the same state under the new excitation.
-                Some((bits, loads)) => kernel.shifted(&loads, f64::from_bits(bits), u, true),
-                None => kernel.loads(&start.x, &start.v, u, None),
-            });
-        }
+        // The levels' loads at a lane's start under `u`, as a run alone takes them: those the
+        // last step ended on, shifted if the input jumped.
+        let start_loads = |last: Option<(u64, LevelLoads)>, u: f64| match last {
+            Some((bits, loads)) if bits == u.to_bits() => loads,
+            Some((bits, loads)) => kernel.shifted(&loads, f64::from_bits(bits), u, true),
+            None => kernel.loads(&start.x, &start.v, u, None),
+        };
         // A lane split by a breakpoint: its pieces through the modes alone, for the states
         // between them (the lanes' step below gives the same end).
         for l in (0..LANES).filter(|&l| !split[l].is_empty()) {
             let (q, qd) = state.lane_modes(l, n);
             modes.restore(&q, &qd, &mut alone);
-            let mut from = starts[l].take().expect("set above");
-            let (mut x0, mut v0) = start_states[l];
+            let mut from = start_loads(last_loads[l], split[l][0].start);
+            let (mut x0, mut v0) = if k == 0 {
+                (start_x, start_v)
+            } else {
+                let (x, v) = state.bodies();
+                lane_state(x, v, l)
+            };
             let mut previous = last_loads[l].map(|(_, loads)| loads);
             for (p, piece) in split[l].iter().enumerate() {
                 // A later piece starts where the last ended, from its loads unless the input
@@ -284,34 +278,39 @@ fn runs_side_by_side(
             last_loads[l] = Some((split[l][split[l].len() - 1].end.to_bits(), from));
         }
         modes.advance_lanes(&mut state, step, u_start, u_end, &split)?;
-        for l in 0..LANES {
-            if let Some(from) = starts[l] {
-                let (x, v) = state.bodies();
-                let u = u_end.0[l];
-                let to = lane_loads(x, v, l, u);
-                let h = pieces[l][0].h;
-                let (x0, v0) = &start_states[l];
-                let previous = last_loads[l].map(|(_, loads)| loads);
-                track_risk(
-                    &mut risk[l],
-                    h,
-                    (&from, &to),
-                    previous.as_ref(),
-                    &mut between,
-                    |pieces, inside| {
-                        modal_states_inside(
-                            (model, &kernel),
-                            modes,
-                            (&x0[..n], &v0[..n]),
-                            h,
-                            (u_start.0[l], u),
-                            pieces,
-                            inside,
-                        )
-                    },
-                );
-                last_loads[l] = Some((u.to_bits(), to));
-            }
+        for l in (0..LANES).filter(|&l| split[l].is_empty()) {
+            let (x, v) = state.bodies();
+            let (u0, u1) = (u_start.0[l], u_end.0[l]);
+            let from = start_loads(last_loads[l], u0);
+            let to = lane_loads(x, v, l, u1);
+            let h = pieces[l][0].h;
+            let previous = last_loads[l].map(|(_, loads)| loads);
+            track_risk(
+                &mut risk[l],
+                h,
+                (&from, &to),
+                previous.as_ref(),
+                &mut between,
+                |pieces, inside| {
+                    // The lane's state at the step's start, gathered only when needed.
+                    let (x0, v0) = if k == 0 {
+                        (start_x, start_v)
+                    } else {
+                        let (x, v) = state.bodies_before();
+                        lane_state(x, v, l)
+                    };
+                    modal_states_inside(
+                        (model, &kernel),
+                        modes,
+                        (&x0[..n], &v0[..n]),
+                        h,
+                        (u0, u1),
+                        pieces,
+                        inside,
+                    )
+                },
+            );
+            last_loads[l] = Some((u1.to_bits(), to));
         }
         // The seat acceleration at the sample: the end of each lane's last piece.
         let at_sample = Lanes(std::array::from_fn(|l| pieces[l][pieces[l].len() - 1].end));
