@@ -505,6 +505,68 @@ impl Outputs {
         Self::evaluate_with_gravity(model, dx, dv, da, 0.0, &running)
     }
 
+    /// The change of the outputs for a change (dx, dv, da, dδ) of the state and input at the
+    /// state (x, ẋ): [`Outputs::linear_part`] with the two outputs that are only piecewise
+    /// linear taken on the piece (x, ẋ) lies on. A level's risk changes with its force while
+    /// that force is positive (in compression), else not (0 at exactly 0 force too). With
+    /// separation or bottoming, the cushion force (and the seat and pelvis forces it enters)
+    /// changes as the contact law in the regime of (x, ẋ) ([`contact::law_regime`]): not at all
+    /// airborne, as the linear cushion in contact, with k_bottom added bottomed. On a switching
+    /// surface the regime `law_regime` gives there is the one differentiated. The running
+    /// values (`DRI_max`, `risk_max`, `risk_level`, the injury probability) are 0 here.
+    pub fn linear_part_at(
+        model: &SpineModel,
+        x: &[f64],
+        v: &[f64],
+        dx: &[f64],
+        dv: &[f64],
+        da: f64,
+        d_dri_deflection: f64,
+    ) -> Outputs {
+        let mut change = Self::linear_part(model, dx, dv, da, d_dri_deflection);
+        let options = model.options();
+        let n = model.dof();
+        if let Some(cushion) = options.cushion
+            && !options.contact.is_linear()
+        {
+            let law = options.contact;
+            let (d_delta, d_rate) = (-dx[n - 1], -dv[n - 1]);
+            let d_force = match contact::law_regime(cushion, law, -x[n - 1], -v[n - 1]) {
+                contact::Regime::Airborne => 0.0,
+                contact::Regime::Contact => cushion.stiffness * d_delta + cushion.damping * d_rate,
+                contact::Regime::Bottomed => {
+                    let k_bottom = law.bottoming.map_or(0.0, |b| b.stiffness);
+                    (cushion.stiffness + k_bottom) * d_delta + cushion.damping * d_rate
+                }
+            };
+            let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
+            position[..n].copy_from_slice(&dx[..n]);
+            velocity[..n].copy_from_slice(&dv[..n]);
+            chain_outputs(
+                model.subject(),
+                Some(cushion),
+                Some(d_force),
+                model.inverse_strengths(),
+                &position,
+                &velocity,
+                da,
+                0.0,
+                &mut change.slots(),
+            );
+        }
+        // The disc forces do not depend on the input or gravity.
+        let now = Self::evaluate(model, x, v, 0.0, 0.0, 0.0);
+        let inverse = model.inverse_strengths();
+        for (j, risk) in change.risk.iter_mut().enumerate() {
+            *risk = if now.disc_force[j] > 0.0 {
+                change.disc_force[j] * inverse[j]
+            } else {
+                0.0
+            };
+        }
+        change
+    }
+
     /// The exact time derivatives of the outputs at state (x, ẋ), seat acceleration `a`
     /// changing at `a_rate`, DRI state `dri` = (δ, δ̇) and running maximum `dri_max`: the
     /// linear part applied to (ẋ, ẍ, ȧ, δ̇). The rate of `DRI_max` is that of DRI while DRI is

@@ -272,8 +272,13 @@ impl<S: LogSink> Instance<S> {
 
     /// fmi2GetDirectionalDerivative: exact Jacobian–vector products from the model's linear
     /// structure. Knowns: the input, and in Model Exchange the continuous states; unknowns:
-    /// outputs, and in Model Exchange the state derivatives. `DRI_max` changes like DRI while
-    /// the current DRI is its maximum, else not at all (0).
+    /// outputs, and in Model Exchange the state derivatives. The outputs that are piecewise
+    /// linear (the risks, the contact cushion force) are differentiated on the piece the
+    /// current state lies on ([`Outputs::linear_part_at`]). `DRI_max` changes like DRI while
+    /// the current DRI is its maximum (at the kink where the two are equal too), else not at
+    /// all (0). `risk_max` and `DRI_injury_probability` are values of the accepted points
+    /// (`risk_max` is raised, and the probability follows `DRI_max`, only when a point is
+    /// accepted), so a change of the state or input alone does not move them: 0.
     pub(crate) fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -346,7 +351,8 @@ impl<S: LogSink> Instance<S> {
             d_state[StateVariable::DriX.slot()],
             d_state[StateVariable::DriV.slot()],
         ];
-        let linear = Outputs::linear_part(model, &dx, &dv, d_input, d_dri[0]);
+        let s = sim.state();
+        let linear = Outputs::linear_part_at(model, &s.x, &s.v, &dx, &dv, d_input, d_dri[0]);
         let mut d_acceleration = vec![0.0; n];
         model.acceleration(&dx, &dv, d_input, &mut d_acceleration);
         let regime = sim.state().regime;
