@@ -371,6 +371,19 @@ impl Running {
     }
 }
 
+/// The derivative of [`spinal_injury_probability`] at `dri_max` (0 for `dri_max` ≤ 0): with
+/// z = ln(DRI_max/DRI₅₀)/σ, dΦ(z)/dDRI_max = φ(z)/(σ·DRI_max).
+pub fn injury_probability_slope(dri_max: f64) -> f64 {
+    if dri_max > 0.0 {
+        let sigma = crate::fracture::DRI_RISK_LOG_SD;
+        let z = (dri_max / crate::fracture::dri_at_half_risk()).ln() / sigma;
+        let density = (-0.5 * z * z).exp() / (std::f64::consts::TAU).sqrt();
+        density / (sigma * dri_max)
+    } else {
+        0.0
+    }
+}
+
 /// `risk_level` as an output: the index, or −1 for none.
 pub fn level_output(level: Option<usize>) -> f64 {
     level.map_or(-1.0, |j| j as f64)
@@ -609,15 +622,7 @@ impl Outputs {
         } else {
             0.0
         };
-        rates.dri_injury_probability = if dri_max > 0.0 {
-            // dΦ(z)/dt with z = ln(DRI_max/DRI₅₀)/σ: φ(z)·(dDRI_max/dt)/(σ·DRI_max).
-            let sigma = crate::fracture::DRI_RISK_LOG_SD;
-            let z = (dri_max / crate::fracture::dri_at_half_risk()).ln() / sigma;
-            let density = (-0.5 * z * z).exp() / (std::f64::consts::TAU).sqrt();
-            density * rates.dri_max / (sigma * dri_max)
-        } else {
-            0.0
-        };
+        rates.dri_injury_probability = injury_probability_slope(dri_max) * rates.dri_max;
         let now = Self::evaluate(model, x, v, a, dri[0], dri_max);
         let inverse = model.inverse_strengths();
         rates.risk_max = 0.0;

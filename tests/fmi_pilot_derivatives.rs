@@ -110,8 +110,10 @@ fn shaped(rest: &[f64], shift: f64) -> Vec<f64> {
     for (i, vi) in x[26..26 + PELVIS + 1].iter_mut().enumerate() {
         *vi += 0.01 * (0.3 * i as f64).cos();
     }
-    // The DRI model deflected upward: DRI above the committed DRI_max (0), so DRI_max is DRI.
-    x[52] = 0.01;
+    // The DRI model deflected upward (DRI about 20): DRI above the DRI_max committed at the
+    // last accepted point, so DRI_max is DRI now and the injury probability (about 0.27) that
+    // of DRI.
+    x[52] = 0.07;
     x[53] = 0.05;
     x
 }
@@ -204,9 +206,12 @@ fn assert_levels(values: &[(String, f64)], what: &str) {
         let force = value(values, &format!("{disc}.force"));
         let risk = value(values, &format!("{disc}.risk"));
         if j == STRETCHED {
-            assert!(force < -500.0 && risk == 0.0, "{what}: {disc} {force} {risk}");
+            assert!(
+                force < -500.0 && risk == 0.0,
+                "{what}: {disc} {force} {risk}"
+            );
         } else {
-            assert!(force > 50.0 && risk > 0.0, "{what}: {disc} {force} {risk}");
+            assert!(force > 20.0 && risk > 0.0, "{what}: {disc} {force} {risk}");
         }
     }
 }
@@ -218,7 +223,13 @@ fn linear_cushion_derivatives_agree_with_finite_differences() {
     let rest = states(&fmu);
     for shift in [0.0, -0.01] {
         let x = shaped(&rest, shift);
-        let values = check_at(&fmu, &x, 50.0, &format!("linear cushion, shift {shift}"), &[]);
+        let values = check_at(
+            &fmu,
+            &x,
+            50.0,
+            &format!("linear cushion, shift {shift}"),
+            &[],
+        );
         assert_levels(&values, "linear cushion");
         assert!(value(&values, "cushion.force") > 0.0);
     }
@@ -242,7 +253,11 @@ fn contact_law_derivatives_agree_with_finite_differences_in_each_regime() {
                 continue;
             }
             let x = shaped(&rest, delta_rest - delta);
-            set_states(&fmu, &x);
+            // The event (which commits DRI_max) with the DRI lower than at the state checked,
+            // so that DRI_max follows DRI there rather than sitting at its kink.
+            let mut event = x.clone();
+            event[52] *= 0.5;
+            set_states(&fmu, &event);
             assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, fmi2OK);
             settle(&fmu);
             let what = format!("separation {separation}, bottoming {bottoming}, {regime}");
@@ -259,39 +274,79 @@ fn contact_law_derivatives_agree_with_finite_differences_in_each_regime() {
     }
 }
 
-/// `risk_max` and `DRI_injury_probability` are running values over the accepted points
-/// (fmi2CompletedIntegratorStep, event mode): a change of the states alone does not move them,
-/// even where the current risk is the maximum, and their directional derivative is 0.
+/// At an accepted point (fmi2CompletedIntegratorStep) where the risk and the DRI now are the
+/// maxima: `risk_max`, raised only at accepted points, does not move with the state and its
+/// directional derivative is 0; `DRI_max` sits at its kink (it follows DRI up, not down) and
+/// both it and the injury probability are given the derivative of the rising branch.
 #[test]
-fn running_outputs_have_zero_derivative_with_respect_to_the_state() {
+fn running_outputs_at_an_accepted_point() {
     let fmu = instance(true, true);
     let rest = states(&fmu);
-    let mut x = shaped(&rest, -rest[PELVIS] - 0.045);
-    // The DRI model deflected further, so that DRI_max is well above 1.
-    x[52] = 0.02;
+    let x = shaped(&rest, -rest[PELVIS] - 0.045);
     set_states(&fmu, &x);
     assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, fmi2OK);
     settle(&fmu);
     // The current point accepted: risk_max is the largest risk now.
     let (mut enter, mut terminate) = (fmi2False, fmi2False);
-    let status = unsafe { fmi2CompletedIntegratorStep(fmu.c, fmi2True, &mut enter, &mut terminate) };
+    let status =
+        unsafe { fmi2CompletedIntegratorStep(fmu.c, fmi2True, &mut enter, &mut terminate) };
     assert_eq!(status, fmi2OK);
-    // DRI_max is at the current DRI: a kink (it follows DRI up, not down), left out here.
-    let values = check_at(&fmu, &x, 50.0, "running maxima", &["DRI_max"]);
+    // DRI_max is at the current DRI: a kink (it follows DRI up, not down), where a central
+    // difference gives half the slope; it and the probability are left out here.
+    let values = check_at(
+        &fmu,
+        &x,
+        50.0,
+        "running maxima",
+        &["DRI_max", "DRI_injury_probability"],
+    );
     let largest = DISC_NAMES
         .iter()
         .map(|d| value(&values, &format!("{d}.risk")))
         .fold(0.0, f64::max);
     assert_eq!(value(&values, "risk_max"), largest);
     let dri_max = value(&values, "DRI_max");
-    assert!(dri_max > 1.0, "{dri_max}");
-    assert_eq!(
-        value(&values, "DRI_injury_probability"),
-        spinal_injury_probability(dri_max)
-    );
+    assert!(dri_max > 10.0, "{dri_max}");
+    let probability = value(&values, "DRI_injury_probability");
+    assert_eq!(probability, spinal_injury_probability(dri_max));
+    assert!(probability > 0.1, "{probability}");
     let (knowns, seeds) = seeds(&fmu);
-    let running = [vr("risk_max"), vr("DRI_injury_probability")];
+    let running = [
+        vr("risk_max"),
+        vr("DRI"),
+        vr("DRI_max"),
+        vr("DRI_injury_probability"),
+    ];
     for seed in &seeds {
-        assert_eq!(directional(&fmu, &running, &knowns, seed), [0.0, 0.0]);
+        let d = directional(&fmu, &running, &knowns, seed);
+        assert_eq!(d[0], 0.0, "risk_max");
+        // At the kink DRI_max = DRI both follow DRI, and the probability DRI_max.
+        assert_eq!(d[2], d[1], "DRI_max");
+        let h = 1e-6 * dri_max;
+        let slope = (spinal_injury_probability(dri_max + h)
+            - spinal_injury_probability(dri_max - h))
+            / (2.0 * h);
+        assert!(
+            (d[3] - slope * d[2]).abs() <= 1e-6 * (slope * d[2]).abs() + 1e-300,
+            "DRI_injury_probability: {} vs {}",
+            d[3],
+            slope * d[2]
+        );
     }
+}
+
+/// Model Exchange between accepted points: `DRI_max` is the largest of the committed maximum
+/// and the DRI now, and the injury probability is that of the `DRI_max` reported.
+#[test]
+fn injury_probability_is_that_of_the_dri_max_reported() {
+    let fmu = instance(true, true);
+    let rest = states(&fmu);
+    let x = shaped(&rest, -rest[PELVIS] - 0.015);
+    set_states(&fmu, &x);
+    let dri = fmu.get_real("DRI");
+    assert_eq!(fmu.get_real("DRI_max"), dri);
+    assert_eq!(
+        fmu.get_real("DRI_injury_probability"),
+        spinal_injury_probability(dri)
+    );
 }

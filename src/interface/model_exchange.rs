@@ -3,7 +3,7 @@
 //! derivatives (and Co-Simulation's output derivatives) from the model's linear structure.
 
 use crate::dri::{dri_derivative, hermite_peak};
-use crate::outputs::{Outputs, Quantity};
+use crate::outputs::{Outputs, Quantity, injury_probability_slope};
 use crate::risk::RiskPeak;
 use crate::simulation::{Simulation, State};
 
@@ -276,9 +276,9 @@ impl<S: LogSink> Instance<S> {
     /// linear (the risks, the contact cushion force) are differentiated on the piece the
     /// current state lies on ([`Outputs::linear_part_at`]). `DRI_max` changes like DRI while
     /// the current DRI is its maximum (at the kink where the two are equal too), else not at
-    /// all (0). `risk_max` and `DRI_injury_probability` are values of the accepted points
-    /// (`risk_max` is raised, and the probability follows `DRI_max`, only when a point is
-    /// accepted), so a change of the state or input alone does not move them: 0.
+    /// all (0); `DRI_injury_probability`, the probability at `DRI_max`, follows it. `risk_max`
+    /// is raised only when a point is accepted, so a change of the state or input alone does
+    /// not move it: 0.
     pub(crate) fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -368,6 +368,13 @@ impl<S: LogSink> Instance<S> {
                     linear.dri
                 }
                 Some(Binding::Output(crate::outputs::Quantity::DriMax)) => 0.0,
+                // The probability of the DRI_max reported: it moves with it.
+                Some(Binding::Output(crate::outputs::Quantity::DriInjuryProbability))
+                    if dri_max_active =>
+                {
+                    injury_probability_slope(dri_max) * linear.dri
+                }
+                Some(Binding::Output(crate::outputs::Quantity::DriInjuryProbability)) => 0.0,
                 Some(Binding::Output(q)) => linear.get(q),
                 Some(Binding::Derivative(StateVariable::X(i))) => dv.get(i).copied().unwrap_or(0.0),
                 Some(Binding::Derivative(StateVariable::V(i))) => {

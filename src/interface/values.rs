@@ -2,6 +2,7 @@
 //! anything is written, the outputs computed once per state and input, and the output-read
 //! cache of the hot path.
 
+use crate::fracture::spinal_injury_probability;
 use crate::outputs::{OUTPUT_COUNT, OutputSlots};
 use crate::parameter::{Parameter, SOLVER_EXACT, SOLVER_NEWMARK, Value};
 
@@ -30,10 +31,11 @@ impl<S: LogSink> Instance<S> {
             let mut outputs = OutputSlots::flat(&mut self.flat_outputs);
             // Checked once here, so a read of outputs need not check each value again.
             let finite = sim.outputs_into(input, &mut outputs);
-            if model_exchange {
+            if model_exchange && *outputs.dri > *outputs.dri_max {
                 // The committed maximum over accepted steps, and the DRI now (finite when both
-                // are).
-                *outputs.dri_max = outputs.dri_max.max(*outputs.dri);
+                // are); the injury probability is that of the DRI_max reported.
+                *outputs.dri_max = *outputs.dri;
+                *outputs.dri_injury_probability = spinal_injury_probability(*outputs.dri);
             }
             if !finite {
                 require_finite(&self.flat_outputs, |k| {
