@@ -586,8 +586,8 @@ impl Outputs {
     /// at its maximum and rising, else 0 (the right derivative), and that of the injury
     /// probability follows it; a level's risk changes with its force in compression, else not.
     /// `risk_max` and `risk_level` are given rate 0 ([`Outputs::rates_running`] knows the
-    /// risks' running maximum), and the cushion force the linear law's (the model's equations
-    /// of motion, without separation or bottoming).
+    /// risks' running maximum). With separation or bottoming the motion and the cushion force
+    /// are those of the contact law in the regime of (x, ẋ) ([`Outputs::linear_part_at`]).
     pub fn rates(
         model: &SpineModel,
         x: &[f64],
@@ -616,7 +616,18 @@ impl Outputs {
         let n = model.dof();
         let mut acceleration = [0.0; BODY_COUNT];
         model.acceleration(x, v, a + model.options().gravity, &mut acceleration[..n]);
-        let mut rates = Self::linear_part(model, v, &acceleration[..n], a_rate, dri[1]);
+        let options = model.options();
+        if let Some(cushion) = options.cushion
+            && !options.contact.is_linear()
+        {
+            // The contact law's force on the pelvis in place of the linear cushion's that the
+            // model's equations of motion hold.
+            let (delta, rate) = (-x[n - 1], -v[n - 1]);
+            let law = contact::law_force(cushion, options.contact, delta, rate);
+            let linear = cushion.stiffness * delta + cushion.damping * rate;
+            acceleration[n - 1] += (law - linear) / model.masses()[n - 1];
+        }
+        let mut rates = Self::linear_part_at(model, x, v, v, &acceleration[..n], a_rate, dri[1]);
         rates.dri_max = if dri_of(dri[0]) >= dri_max && dri[1] > 0.0 {
             rates.dri
         } else {
@@ -993,16 +1004,56 @@ mod tests {
         }
     }
 
+    /// The models of [`models`], and the cushion with separation and bottoming (bottomed at
+    /// 10 mm, so that the mid-pulse state is bottomed, away from every switching surface) and
+    /// lifted off the seat (airborne).
+    fn models_with_contact() -> Vec<(SpineModel, f64)> {
+        let contact = ModelOptions {
+            cushion: Some(Cushion::VAN_TOEN_MEAN),
+            gravity: STANDARD_GRAVITY,
+            contact: crate::model::ContactLaw {
+                separation: true,
+                bottoming: Some(crate::model::Bottoming {
+                    bottom_out: 0.01,
+                    stiffness: 1e6,
+                }),
+            },
+            ..Default::default()
+        };
+        let contact = SpineModel::new(Subject::paper(), contact).unwrap();
+        let mut all: Vec<_> = models().into_iter().map(|m| (m, 0.0)).collect();
+        all.extend([(contact.clone(), 0.0), (contact, 0.05)]);
+        all
+    }
+
     #[test]
     fn rates_are_the_time_derivatives_of_the_outputs() {
-        for model in models() {
-            let sim = mid_pulse(&model);
+        for (model, lift) in models_with_contact() {
+            let mut sim = mid_pulse(&model);
+            if lift > 0.0 {
+                let mut state = sim.state().clone();
+                state.x.iter_mut().for_each(|x| *x += lift);
+                state.regime = crate::contact::law_regime(
+                    Cushion::VAN_TOEN_MEAN,
+                    model.options().contact,
+                    -state.x[model.dof() - 1],
+                    -state.v[model.dof() - 1],
+                );
+                sim.set_state(state).unwrap();
+            }
+            let regime = crate::contact::law_regime(
+                Cushion::VAN_TOEN_MEAN,
+                model.options().contact,
+                -sim.state().x[model.dof() - 1],
+                -sim.state().v[model.dof() - 1],
+            );
             let (a0, slope) = (120.0, 2000.0);
             let s = sim.state().clone();
             let exact =
                 Outputs::rates_running(&model, &s.x, &s.v, a0, slope, s.dri, s.dri_max, s.risk_max);
-            // Second-order one-sided difference along the exact solution.
-            let h = 2e-6;
+            // Second-order one-sided difference along the exact solution (the lifted chain's
+            // pelvis is under the force of its disc alone, its jerk large: shorter steps).
+            let h = if lift > 0.0 { 5e-8 } else { 2e-6 };
             let at = |k: f64| {
                 let mut sim = sim.clone();
                 if k > 0.0 {
@@ -1012,12 +1063,25 @@ mod tests {
             };
             let (y0, y1, y2) = (at(0.0), at(1.0), at(2.0));
             let exact = as_vec(&exact);
-            for (k, q) in Quantity::all(true).iter().enumerate() {
+            let quantities = Quantity::all(true);
+            // The largest rate of each unit: a body's force is a difference of its discs'.
+            let unit_scale = |q: Quantity| {
+                quantities
+                    .iter()
+                    .zip(&exact)
+                    .filter(|(p, _)| p.unit() == q.unit())
+                    .fold(0.0f64, |m, (_, e)| m.max(e.abs()))
+            };
+            for (k, &q) in quantities.iter().enumerate() {
                 let fd = (-3.0 * y0[k] + 4.0 * y1[k] - y2[k]) / (2.0 * h);
-                let scale = exact[k].abs().max(1e-6);
+                // The lifted chain's difference is good to a few parts in 10⁷ of its unit's
+                // largest rate (near the pelvis): checked to 10⁻⁶ of it.
+                let floor = if lift > 0.0 { 0.1 * unit_scale(q) } else { 0.0 };
+                let scale = exact[k].abs().max(1e-6).max(floor);
                 assert!(
                     (fd - exact[k]).abs() <= 1e-5 * scale,
-                    "{}: finite difference {fd} vs exact {}",
+                    "{:?} {regime:?}: {}: finite difference {fd} vs exact {}",
+                    model.options().contact,
                     q.name(),
                     exact[k]
                 );
