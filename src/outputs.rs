@@ -371,6 +371,19 @@ impl Running {
     }
 }
 
+/// The derivative of [`spinal_injury_probability`] at `dri_max` (0 for `dri_max` ≤ 0): with
+/// z = ln(DRI_max/DRI₅₀)/σ, dΦ(z)/dDRI_max = φ(z)/(σ·DRI_max).
+pub fn injury_probability_slope(dri_max: f64) -> f64 {
+    if dri_max > 0.0 {
+        let sigma = crate::fracture::DRI_RISK_LOG_SD;
+        let z = (dri_max / crate::fracture::dri_at_half_risk()).ln() / sigma;
+        let density = (-0.5 * z * z).exp() / (std::f64::consts::TAU).sqrt();
+        density / (sigma * dri_max)
+    } else {
+        0.0
+    }
+}
+
 /// `risk_level` as an output: the index, or −1 for none.
 pub fn level_output(level: Option<usize>) -> f64 {
     level.map_or(-1.0, |j| j as f64)
@@ -505,14 +518,76 @@ impl Outputs {
         Self::evaluate_with_gravity(model, dx, dv, da, 0.0, &running)
     }
 
+    /// The change of the outputs for a change (dx, dv, da, dδ) of the state and input at the
+    /// state (x, ẋ): [`Outputs::linear_part`] with the two outputs that are only piecewise
+    /// linear taken on the piece (x, ẋ) lies on. A level's risk changes with its force while
+    /// that force is positive (in compression), else not (0 at exactly 0 force too). With
+    /// separation or bottoming, the cushion force (and the seat and pelvis forces it enters)
+    /// changes as the contact law in the regime of (x, ẋ) ([`contact::law_regime`]): not at all
+    /// airborne, as the linear cushion in contact, with k_bottom added bottomed. On a switching
+    /// surface the regime `law_regime` gives there is the one differentiated. The running
+    /// values (`DRI_max`, `risk_max`, `risk_level`, the injury probability) are 0 here.
+    pub fn linear_part_at(
+        model: &SpineModel,
+        x: &[f64],
+        v: &[f64],
+        dx: &[f64],
+        dv: &[f64],
+        da: f64,
+        d_dri_deflection: f64,
+    ) -> Outputs {
+        let mut change = Self::linear_part(model, dx, dv, da, d_dri_deflection);
+        let options = model.options();
+        let n = model.dof();
+        if let Some(cushion) = options.cushion
+            && !options.contact.is_linear()
+        {
+            let law = options.contact;
+            let (d_delta, d_rate) = (-dx[n - 1], -dv[n - 1]);
+            let d_force = match contact::law_regime(cushion, law, -x[n - 1], -v[n - 1]) {
+                contact::Regime::Airborne => 0.0,
+                contact::Regime::Contact => cushion.stiffness * d_delta + cushion.damping * d_rate,
+                contact::Regime::Bottomed => {
+                    let k_bottom = law.bottoming.map_or(0.0, |b| b.stiffness);
+                    (cushion.stiffness + k_bottom) * d_delta + cushion.damping * d_rate
+                }
+            };
+            let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
+            position[..n].copy_from_slice(&dx[..n]);
+            velocity[..n].copy_from_slice(&dv[..n]);
+            chain_outputs(
+                model.subject(),
+                Some(cushion),
+                Some(d_force),
+                model.inverse_strengths(),
+                &position,
+                &velocity,
+                da,
+                0.0,
+                &mut change.slots(),
+            );
+        }
+        // The disc forces do not depend on the input or gravity.
+        let now = Self::evaluate(model, x, v, 0.0, 0.0, 0.0);
+        let inverse = model.inverse_strengths();
+        for (j, risk) in change.risk.iter_mut().enumerate() {
+            *risk = if now.disc_force[j] > 0.0 {
+                change.disc_force[j] * inverse[j]
+            } else {
+                0.0
+            };
+        }
+        change
+    }
+
     /// The exact time derivatives of the outputs at state (x, ẋ), seat acceleration `a`
     /// changing at `a_rate`, DRI state `dri` = (δ, δ̇) and running maximum `dri_max`: the
     /// linear part applied to (ẋ, ẍ, ȧ, δ̇). The rate of `DRI_max` is that of DRI while DRI is
     /// at its maximum and rising, else 0 (the right derivative), and that of the injury
     /// probability follows it; a level's risk changes with its force in compression, else not.
     /// `risk_max` and `risk_level` are given rate 0 ([`Outputs::rates_running`] knows the
-    /// risks' running maximum), and the cushion force the linear law's (the model's equations
-    /// of motion, without separation or bottoming).
+    /// risks' running maximum). With separation or bottoming the motion and the cushion force
+    /// are those of the contact law in the regime of (x, ẋ) ([`Outputs::linear_part_at`]).
     pub fn rates(
         model: &SpineModel,
         x: &[f64],
@@ -541,21 +616,24 @@ impl Outputs {
         let n = model.dof();
         let mut acceleration = [0.0; BODY_COUNT];
         model.acceleration(x, v, a + model.options().gravity, &mut acceleration[..n]);
-        let mut rates = Self::linear_part(model, v, &acceleration[..n], a_rate, dri[1]);
+        let options = model.options();
+        if let Some(cushion) = options.cushion
+            && !options.contact.is_linear()
+        {
+            // The contact law's force on the pelvis in place of the linear cushion's that the
+            // model's equations of motion hold.
+            let (delta, rate) = (-x[n - 1], -v[n - 1]);
+            let law = contact::law_force(cushion, options.contact, delta, rate);
+            let linear = cushion.stiffness * delta + cushion.damping * rate;
+            acceleration[n - 1] += (law - linear) / model.masses()[n - 1];
+        }
+        let mut rates = Self::linear_part_at(model, x, v, v, &acceleration[..n], a_rate, dri[1]);
         rates.dri_max = if dri_of(dri[0]) >= dri_max && dri[1] > 0.0 {
             rates.dri
         } else {
             0.0
         };
-        rates.dri_injury_probability = if dri_max > 0.0 {
-            // dΦ(z)/dt with z = ln(DRI_max/DRI₅₀)/σ: φ(z)·(dDRI_max/dt)/(σ·DRI_max).
-            let sigma = crate::fracture::DRI_RISK_LOG_SD;
-            let z = (dri_max / crate::fracture::dri_at_half_risk()).ln() / sigma;
-            let density = (-0.5 * z * z).exp() / (std::f64::consts::TAU).sqrt();
-            density * rates.dri_max / (sigma * dri_max)
-        } else {
-            0.0
-        };
+        rates.dri_injury_probability = injury_probability_slope(dri_max) * rates.dri_max;
         let now = Self::evaluate(model, x, v, a, dri[0], dri_max);
         let inverse = model.inverse_strengths();
         rates.risk_max = 0.0;
@@ -926,16 +1004,56 @@ mod tests {
         }
     }
 
+    /// The models of [`models`], and the cushion with separation and bottoming (bottomed at
+    /// 10 mm, so that the mid-pulse state is bottomed, away from every switching surface) and
+    /// lifted off the seat (airborne).
+    fn models_with_contact() -> Vec<(SpineModel, f64)> {
+        let contact = ModelOptions {
+            cushion: Some(Cushion::VAN_TOEN_MEAN),
+            gravity: STANDARD_GRAVITY,
+            contact: crate::model::ContactLaw {
+                separation: true,
+                bottoming: Some(crate::model::Bottoming {
+                    bottom_out: 0.01,
+                    stiffness: 1e6,
+                }),
+            },
+            ..Default::default()
+        };
+        let contact = SpineModel::new(Subject::paper(), contact).unwrap();
+        let mut all: Vec<_> = models().into_iter().map(|m| (m, 0.0)).collect();
+        all.extend([(contact.clone(), 0.0), (contact, 0.05)]);
+        all
+    }
+
     #[test]
     fn rates_are_the_time_derivatives_of_the_outputs() {
-        for model in models() {
-            let sim = mid_pulse(&model);
+        for (model, lift) in models_with_contact() {
+            let mut sim = mid_pulse(&model);
+            if lift > 0.0 {
+                let mut state = sim.state().clone();
+                state.x.iter_mut().for_each(|x| *x += lift);
+                state.regime = crate::contact::law_regime(
+                    Cushion::VAN_TOEN_MEAN,
+                    model.options().contact,
+                    -state.x[model.dof() - 1],
+                    -state.v[model.dof() - 1],
+                );
+                sim.set_state(state).unwrap();
+            }
+            let regime = crate::contact::law_regime(
+                Cushion::VAN_TOEN_MEAN,
+                model.options().contact,
+                -sim.state().x[model.dof() - 1],
+                -sim.state().v[model.dof() - 1],
+            );
             let (a0, slope) = (120.0, 2000.0);
             let s = sim.state().clone();
             let exact =
                 Outputs::rates_running(&model, &s.x, &s.v, a0, slope, s.dri, s.dri_max, s.risk_max);
-            // Second-order one-sided difference along the exact solution.
-            let h = 2e-6;
+            // Second-order one-sided difference along the exact solution (the lifted chain's
+            // pelvis is under the force of its disc alone, its jerk large: shorter steps).
+            let h = if lift > 0.0 { 5e-8 } else { 2e-6 };
             let at = |k: f64| {
                 let mut sim = sim.clone();
                 if k > 0.0 {
@@ -945,12 +1063,25 @@ mod tests {
             };
             let (y0, y1, y2) = (at(0.0), at(1.0), at(2.0));
             let exact = as_vec(&exact);
-            for (k, q) in Quantity::all(true).iter().enumerate() {
+            let quantities = Quantity::all(true);
+            // The largest rate of each unit: a body's force is a difference of its discs'.
+            let unit_scale = |q: Quantity| {
+                quantities
+                    .iter()
+                    .zip(&exact)
+                    .filter(|(p, _)| p.unit() == q.unit())
+                    .fold(0.0f64, |m, (_, e)| m.max(e.abs()))
+            };
+            for (k, &q) in quantities.iter().enumerate() {
                 let fd = (-3.0 * y0[k] + 4.0 * y1[k] - y2[k]) / (2.0 * h);
-                let scale = exact[k].abs().max(1e-6);
+                // The lifted chain's difference is good to a few parts in 10⁷ of its unit's
+                // largest rate (near the pelvis): checked to 10⁻⁶ of it.
+                let floor = if lift > 0.0 { 0.1 * unit_scale(q) } else { 0.0 };
+                let scale = exact[k].abs().max(1e-6).max(floor);
                 assert!(
                     (fd - exact[k]).abs() <= 1e-5 * scale,
-                    "{}: finite difference {fd} vs exact {}",
+                    "{:?} {regime:?}: {}: finite difference {fd} vs exact {}",
+                    model.options().contact,
                     q.name(),
                     exact[k]
                 );
