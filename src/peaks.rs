@@ -131,9 +131,12 @@ fn runs_side_by_side(
     let kernel = LoadKernel::new(subject, inverse);
     let n = model.dof();
     let lane_loads = |x: &[Lanes; BODY_COUNT], v: &[Lanes; BODY_COUNT], l: usize, u: f64| {
+        // The padding past the moving bodies is 0, as the kernel takes it.
         let position: [f64; BODY_COUNT] = std::array::from_fn(|i| x[i].0[l]);
         let velocity: [f64; BODY_COUNT] = std::array::from_fn(|i| v[i].0[l]);
-        kernel.loads(&position[..n], &velocity[..n], u, None)
+        let mut loads = LevelLoads::ZERO;
+        kernel.loads_into(&position, &velocity, u, None, &mut loads);
+        loads
     };
     let mut risk = [RiskPeak {
         max: start.risk_max,
@@ -281,15 +284,23 @@ fn runs_side_by_side(
         for l in (0..LANES).filter(|&l| split[l].is_empty()) {
             let (x, v) = state.bodies();
             let (u0, u1) = (u_start.0[l], u_end.0[l]);
-            let from = start_loads(last_loads[l], u0);
+            let last = last_loads[l].as_ref();
+            // By reference where the input did not jump: no copy of the loads.
+            let jumped;
+            let from = match last {
+                Some((bits, loads)) if *bits == u0.to_bits() => loads,
+                _ => {
+                    jumped = start_loads(last_loads[l], u0);
+                    &jumped
+                }
+            };
             let to = lane_loads(x, v, l, u1);
             let h = pieces[l][0].h;
-            let previous = last_loads[l].map(|(_, loads)| loads);
             track_risk(
                 &mut risk[l],
                 h,
-                (&from, &to),
-                previous.as_ref(),
+                (from, &to),
+                last.map(|(_, loads)| loads),
                 &mut between,
                 |pieces, inside| {
                     // The lane's state at the step's start, gathered only when needed.
