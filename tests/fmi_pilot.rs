@@ -11,8 +11,11 @@ use fmi_support::*;
 use spine_ejection::fmi2::interface::{GUID, VARIABLES, by_name};
 use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::{
-    fmi3Discard, fmi3DoStep, fmi3Float64, fmi3GetEventIndicators, fmi3GetInt32,
-    fmi3GetNumberOfEventIndicators, fmi3OK, fmi3SetBoolean, fmi3Status, fmi3ValueReference,
+    fmi3Discard, fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3Error,
+    fmi3Float64, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStates,
+    fmi3GetEventIndicators, fmi3GetInt32, fmi3GetNumberOfEventIndicators, fmi3OK, fmi3Reset,
+    fmi3SetBoolean, fmi3SetContinuousStates, fmi3Status, fmi3UpdateDiscreteStates,
+    fmi3ValueReference,
 };
 use spine_ejection::parameter::{Parameter, Value};
 use spine_ejection::parameters::Parameters;
@@ -758,6 +761,31 @@ fn a_long_contact_step_equals_short_steps() {
 // ------------------------------------------------------------------------------------------
 // The new parameters at the ends of their declared ranges and just past them.
 
+/// The new Real parameters with their declared ranges, for the range-ends tests of both FMI
+/// versions.
+fn new_parameter_ranges() -> [(&'static str, spine_ejection::limits::Range); 5] {
+    use spine_ejection::limits::{
+        CUSHION_BOTTOM_OUT, CUSHION_DAMPING, CUSHION_K_BOTTOM, CUSHION_STIFFNESS, OCCUPANT_MASS,
+    };
+    [
+        ("occupant.mass", OCCUPANT_MASS),
+        ("cushion.k", CUSHION_STIFFNESS),
+        ("cushion.c", CUSHION_DAMPING),
+        ("cushion.bottom_out", CUSHION_BOTTOM_OUT),
+        ("cushion.k_bottom", CUSHION_K_BOTTOM),
+    ]
+}
+
+/// Just below and just above a range: the values the range-ends tests expect refused.
+fn past_the_ends(range: spine_ejection::limits::Range) -> [f64; 2] {
+    let below = if range.min == 0.0 {
+        -f64::MIN_POSITIVE
+    } else {
+        range.min * (1.0 - 1e-12)
+    };
+    [below, range.max * (1.0 + 1e-12)]
+}
+
 /// Every new parameter (`occupant.mass`, `cushion.k`, `cushion.c`, `cushion.bottom_out`,
 /// `cushion.k_bottom`) at each end of its declared range, with separation and bottoming on:
 /// Co-Simulation steps the catapult-then-deceleration pulse with every Real finite under OK,
@@ -766,17 +794,8 @@ fn a_long_contact_step_equals_short_steps() {
 /// fmi2SetReal with its name, and after fmi2Reset the same instance runs again.
 #[test]
 fn new_parameters_at_and_past_the_ends_of_their_ranges() {
-    use spine_ejection::limits::{
-        CUSHION_BOTTOM_OUT, CUSHION_DAMPING, CUSHION_K_BOTTOM, CUSHION_STIFFNESS, OCCUPANT_MASS,
-    };
     let all = all_reals();
-    let parameters = [
-        ("occupant.mass", OCCUPANT_MASS),
-        ("cushion.k", CUSHION_STIFFNESS),
-        ("cushion.c", CUSHION_DAMPING),
-        ("cushion.bottom_out", CUSHION_BOTTOM_OUT),
-        ("cushion.k_bottom", CUSHION_K_BOTTOM),
-    ];
+    let parameters = new_parameter_ranges();
     let run_cs = |fmu: &Fmu, label: &str| {
         set_fmi2(fmu);
         fmu.initialize();
@@ -846,12 +865,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
                 "{label}: {dx:?} {z:?}"
             );
         }
-        let below = if range.min == 0.0 {
-            -f64::MIN_POSITIVE
-        } else {
-            range.min * (1.0 - 1e-12)
-        };
-        for value in [below, range.max * (1.0 + 1e-12)] {
+        for value in past_the_ends(range) {
             let label = format!("{name} = {value:?}");
             let fmu = Fmu::new(false);
             let status = fmu.set_real(name, value);
@@ -867,5 +881,420 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
             fmu.clear_messages();
             run_cs(&fmu, &format!("after {label} and fmi2Reset"));
         }
+    }
+}
+
+/// The same through the FMI 3.0 C ABI: each new parameter at each end of its range in
+/// Co-Simulation (every Float64 finite under OK over the pulse) and Model Exchange (event
+/// mode settles in a bounded number of rounds of fmi3UpdateDiscreteStates, then finite
+/// derivatives and event indicators); just past either end fmi3SetFloat64 refuses it with
+/// its name, and after fmi3Reset the same instance runs again.
+#[test]
+fn fmi3_new_parameters_at_and_past_the_ends_of_their_ranges() {
+    let all = all_reals();
+    let run_cs = |fmu: &Fmu3, label: &str| {
+        set_fmi3(fmu);
+        fmu.initialize();
+        for k in 0..300 {
+            let t = k as f64 * STEP;
+            assert_eq!(fmu.set(vr("seat_acceleration"), pulse(t)), fmi3OK);
+            let (status, _) = fmu.step(t, STEP);
+            assert_eq!(status, fmi3OK, "{label}, step {k}: {:?}", fmu.errors());
+            let values = fmu.get(&all);
+            if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+                panic!(
+                    "{label}, step {k}: {} is {:?}",
+                    VARIABLES[all[i] as usize].name, values[i]
+                );
+            }
+        }
+    };
+    for (name, range) in new_parameter_ranges() {
+        for value in [range.min, range.max] {
+            let label = format!("{name} = {value:?}");
+            let cs = Fmu3::new(false);
+            assert_eq!(
+                cs.set(vr(name), value),
+                fmi3OK,
+                "{label}: {:?}",
+                cs.errors()
+            );
+            run_cs(&cs, &label);
+
+            let me = Me::V3(Fmu3::new(true));
+            assert!(me.set_real(name, value), "{label}: {:?}", me.errors());
+            me.settings_and_initialize();
+            let rounds = me.settle(&label);
+            assert!(rounds <= MAX_ROUNDS, "{label}");
+            me.enter_continuous_time_mode();
+            let (dx, z) = (me.derivatives(), me.indicators());
+            assert!(
+                dx.iter().chain(&z).all(|v| v.is_finite()),
+                "{label}: {dx:?} {z:?}"
+            );
+        }
+        for value in past_the_ends(range) {
+            let label = format!("{name} = {value:?}");
+            let fmu = Fmu3::new(false);
+            assert_eq!(fmu.set(vr(name), value), fmi3Error, "{label} is accepted");
+            assert!(
+                fmu.errors()
+                    .iter()
+                    .any(|e| e.contains(name) && e.contains("outside its range")),
+                "{label}: {:?}",
+                fmu.errors()
+            );
+            assert_eq!(
+                unsafe { fmi3Reset(fmu.instance) },
+                fmi3OK,
+                "{label}: {:?}",
+                fmu.errors()
+            );
+            fmu.clear_messages();
+            run_cs(&fmu, &format!("after {label} and fmi3Reset"));
+        }
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Model Exchange event mode at hostile moments, through both C ABIs.
+//
+// Followed: FMI 2.0.2 section 3.2.2 (fmi2NewDiscreteStates: while newDiscreteStatesNeeded is
+// true the importer stays in Event Mode and calls it again; when every FMU returns false it
+// calls fmi2EnterContinuousTimeMode; valuesOfContinuousStatesChanged must be false when no
+// state changed, "If fmi2True would be returned in this case, an infinite event loop may
+// occur") and FMI 3.0 section 3.2 (the Model Exchange state machine: Event Mode is entered by
+// fmi3EnterEventMode from Continuous-Time Mode, fmi3UpdateDiscreteStates is called while
+// discreteStatesNeedUpdate is true, then fmi3EnterContinuousTimeMode). The standard does not
+// bound the number of rounds; an importer loops until the FMU says no more, so a state on
+// which the FMU never settles hangs it: every loop below is bounded by [`MAX_ROUNDS`].
+
+/// The most rounds of event iteration one event may take: the one discrete state (the
+/// cushion's regime) is a function of the continuous state, so one round sets it and the
+/// next finds it settled.
+const MAX_ROUNDS: usize = 2;
+/// The test's own bound on every loop of event iteration (beyond it the FMU would hang an
+/// importer).
+const LOOP_BOUND: usize = 20;
+/// The state vector's length, the pelvis's index among the positions and the first velocity's
+/// slot.
+const NX: usize = 54;
+const PELVIS: usize = 25;
+const V0: usize = 26;
+
+/// A Model Exchange instance of either FMI version, through its C ABI.
+enum Me {
+    V2(Fmu),
+    V3(Fmu3),
+}
+
+impl Me {
+    fn new(v3: bool) -> Me {
+        if v3 {
+            Me::V3(Fmu3::new(true))
+        } else {
+            Me::V2(
+                Fmu::try_new("spine", fmi2ModelExchange, GUID, None, false, |_| {})
+                    .0
+                    .unwrap(),
+            )
+        }
+    }
+
+    fn version(&self) -> &'static str {
+        match self {
+            Me::V2(_) => "FMI 2.0",
+            Me::V3(_) => "FMI 3.0",
+        }
+    }
+
+    fn errors(&self) -> Vec<String> {
+        match self {
+            Me::V2(f) => f.errors(),
+            Me::V3(f) => f.errors(),
+        }
+    }
+
+    fn set_real(&self, name: &str, value: f64) -> bool {
+        match self {
+            Me::V2(f) => f.set_real(name, value) == fmi2OK,
+            Me::V3(f) => f.set(vr(name), value) == fmi3OK,
+        }
+    }
+
+    fn get_real(&self, name: &str) -> f64 {
+        match self {
+            Me::V2(f) => f.get_real(name),
+            Me::V3(f) => f.get(&[vr(name)])[0],
+        }
+    }
+
+    /// [`SETTINGS`] (separation and bottoming on), then initialization: the instance is in
+    /// Event Mode.
+    fn settings_and_initialize(&self) {
+        match self {
+            Me::V2(f) => {
+                set_fmi2(f);
+                f.initialize();
+            }
+            Me::V3(f) => {
+                set_fmi3(f);
+                f.initialize();
+            }
+        }
+    }
+
+    /// One round of event iteration: (OK, needs another round, continuous states changed).
+    fn update(&self) -> (bool, bool, bool) {
+        match self {
+            Me::V2(f) => {
+                let mut info = fmi2EventInfo::default();
+                let s = unsafe { fmi2NewDiscreteStates(f.c, &mut info) };
+                (
+                    s == fmi2OK,
+                    info.newDiscreteStatesNeeded != fmi2False,
+                    info.valuesOfContinuousStatesChanged != fmi2False,
+                )
+            }
+            Me::V3(f) => {
+                let (mut needed, mut terminate, mut nominals, mut values, mut defined) =
+                    (true, true, true, true, true);
+                let mut next = f64::NAN;
+                let s = unsafe {
+                    fmi3UpdateDiscreteStates(
+                        f.instance,
+                        &mut needed,
+                        &mut terminate,
+                        &mut nominals,
+                        &mut values,
+                        &mut defined,
+                        &mut next,
+                    )
+                };
+                assert!(!(terminate || nominals || defined), "{}", self.version());
+                (s == fmi3OK, needed, values)
+            }
+        }
+    }
+
+    /// Event iteration until the FMU asks for no further round, bounded by [`LOOP_BOUND`]:
+    /// the number of rounds it took.
+    fn settle(&self, label: &str) -> usize {
+        for round in 1..=LOOP_BOUND {
+            let (ok, needed, values_changed) = self.update();
+            let v = self.version();
+            assert!(ok, "{v}, {label}, round {round}: {:?}", self.errors());
+            assert!(
+                !values_changed,
+                "{v}, {label}: no state changes at an event"
+            );
+            if !needed {
+                return round;
+            }
+        }
+        panic!(
+            "{}, {label}: event iteration does not settle in {LOOP_BOUND} rounds",
+            self.version()
+        );
+    }
+
+    fn enter_event_mode(&self) {
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2EnterEventMode(f.c) }) == fmi2OK,
+            Me::V3(f) => (unsafe { fmi3EnterEventMode(f.instance) }) == fmi3OK,
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+    }
+
+    fn enter_continuous_time_mode(&self) {
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2EnterContinuousTimeMode(f.c) }) == fmi2OK,
+            Me::V3(f) => (unsafe { fmi3EnterContinuousTimeMode(f.instance) }) == fmi3OK,
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+    }
+
+    fn states(&self) -> Vec<f64> {
+        let mut x = vec![f64::NAN; NX];
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2GetContinuousStates(f.c, x.as_mut_ptr(), NX) }) == fmi2OK,
+            Me::V3(f) => {
+                (unsafe { fmi3GetContinuousStates(f.instance, x.as_mut_ptr(), NX) }) == fmi3OK
+            }
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+        x
+    }
+
+    fn set_states(&self, x: &[f64]) {
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), NX) }) == fmi2OK,
+            Me::V3(f) => (unsafe { fmi3SetContinuousStates(f.instance, x.as_ptr(), NX) }) == fmi3OK,
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+    }
+
+    /// The derivatives, asserted OK and finite.
+    fn derivatives(&self) -> Vec<f64> {
+        let mut dx = vec![f64::NAN; NX];
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), NX) }) == fmi2OK,
+            Me::V3(f) => {
+                (unsafe { fmi3GetContinuousStateDerivatives(f.instance, dx.as_mut_ptr(), NX) })
+                    == fmi3OK
+            }
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+        assert!(
+            dx.iter().all(|d| d.is_finite()),
+            "{}: {dx:?}",
+            self.version()
+        );
+        dx
+    }
+
+    /// The event indicators, asserted OK and finite.
+    fn indicators(&self) -> Vec<f64> {
+        let mut z = vec![f64::NAN; 3];
+        let ok = match self {
+            Me::V2(f) => (unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 3) }) == fmi2OK,
+            Me::V3(f) => {
+                (unsafe { fmi3GetEventIndicators(f.instance, z.as_mut_ptr(), 3) }) == fmi3OK
+            }
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+        assert!(z.iter().all(|d| d.is_finite()), "{}: {z:?}", self.version());
+        z
+    }
+
+    fn reset(&self) {
+        let ok = match self {
+            Me::V2(f) => f.reset() == fmi2OK,
+            Me::V3(f) => (unsafe { fmi3Reset(f.instance) }) == fmi3OK,
+        };
+        assert!(ok, "{}: {:?}", self.version(), self.errors());
+    }
+}
+
+/// The instance's run from initialization: settled, in Continuous-Time Mode, its derivatives.
+fn start(me: &Me) -> Vec<f64> {
+    me.settings_and_initialize();
+    let rounds = me.settle("initialization");
+    assert!(rounds <= MAX_ROUNDS, "{}", me.version());
+    me.enter_continuous_time_mode();
+    me.derivatives()
+}
+
+/// The state at rest `x0` moved rigidly so that the cushion compression δ = −x(pelvis) is
+/// `delta`, every mass moving at −`rate` (so δ̇ = `rate`): the discs keep their lengths.
+fn on_surface(x0: &[f64], delta: f64, rate: f64) -> Vec<f64> {
+    let mut x = x0.to_vec();
+    let shift = -delta - x0[PELVIS];
+    for xi in &mut x[..=PELVIS] {
+        *xi += shift;
+    }
+    for vi in &mut x[V0..=V0 + PELVIS] {
+        *vi = -rate;
+    }
+    x
+}
+
+/// Model Exchange, both FMI versions, separation and bottoming on: continuous states set
+/// exactly on each switching surface (compression 0, exactly `cushion.bottom_out`, cushion
+/// force 0 below and beyond `bottom_out`) moving in, out or not at all, and far outside the
+/// physical (1 m compression or 1 m above the seat, 100 m/s either way) but finite. For each:
+/// the event indicators are finite; fmi2EnterEventMode / fmi3EnterEventMode and event
+/// iteration end within [`MAX_ROUNDS`] rounds with no continuous state changed; one more
+/// round after it said no more changes nothing; entering event mode again at the same time,
+/// five times over, needs no round beyond the first and leaves the derivatives bit for bit;
+/// derivatives and indicators are finite under OK; off the surfaces `cushion.force` is the
+/// contact law's max(0, k·δ + c·δ̇ + k_bottom·max(0, δ − bottom_out)) for δ > 0, else 0,
+/// evaluated here. After fmi2Reset / fmi3Reset the instance runs as a fresh one, bit for bit.
+#[test]
+fn model_exchange_event_mode_at_hostile_moments() {
+    for v3 in [false, true] {
+        let fresh = Me::new(v3);
+        let fresh_rates = start(&fresh);
+        let me = Me::new(v3);
+        let v = me.version();
+        assert_eq!(start(&me), fresh_rates, "{v}");
+        let x0 = me.states();
+        let (k, c) = (me.get_real("cushion.k"), me.get_real("cushion.c"));
+        let (bottom_out, k_bottom) = (
+            me.get_real("cushion.bottom_out"),
+            me.get_real("cushion.k_bottom"),
+        );
+        assert!(c > 0.0, "{v}: the surface of zero force needs damping");
+        let zero_force_rate =
+            |delta: f64| -(k * delta + k_bottom * (delta - bottom_out).max(0.0)) / c;
+        // (label, δ, δ̇, off every switching surface)
+        let cases = [
+            ("δ = 0 at rest", 0.0, 0.0, false),
+            ("δ = 0 landing", 0.0, 1.0, false),
+            ("δ = 0 leaving", 0.0, -1.0, false),
+            ("δ = bottom_out at rest", bottom_out, 0.0, false),
+            ("δ = bottom_out going in", bottom_out, 1.0, false),
+            ("δ = bottom_out coming out", bottom_out, -1.0, false),
+            (
+                "force 0 below bottom_out",
+                0.01,
+                zero_force_rate(0.01),
+                false,
+            ),
+            (
+                "force 0 beyond bottom_out",
+                0.05,
+                zero_force_rate(0.05),
+                false,
+            ),
+            ("δ = 1 m, 100 m/s in", 1.0, 100.0, true),
+            ("δ = 1 m, 100 m/s out", 1.0, -100.0, true),
+            ("1 m above the seat, 100 m/s down", -1.0, 100.0, true),
+            ("1 m above the seat, 100 m/s up", -1.0, -100.0, true),
+        ];
+        for (label, delta, rate, off_surfaces) in cases {
+            let x = on_surface(&x0, delta, rate);
+            me.set_states(&x);
+            let z = me.indicators();
+            // The indicators are δ, the force before the clamp and δ − bottom_out.
+            assert_eq!(z[0], delta, "{v}, {label}: {z:?}");
+            assert_eq!(z[2], delta - bottom_out, "{v}, {label}: {z:?}");
+            me.enter_event_mode();
+            let rounds = me.settle(label);
+            assert!(rounds <= MAX_ROUNDS, "{v}, {label}: {rounds} rounds");
+            // Called again after it said no more events: nothing further.
+            let (ok, needed, changed) = me.update();
+            assert!(ok && !needed && !changed, "{v}, {label}: {:?}", me.errors());
+            me.enter_continuous_time_mode();
+            assert_eq!(me.states(), x, "{v}, {label}: an event changed the state");
+            let rates = me.derivatives();
+            let z = me.indicators();
+            let force = me.get_real("cushion.force");
+            assert!(force.is_finite() && force >= 0.0, "{v}, {label}: {force:?}");
+            if off_surfaces {
+                let expected = if delta > 0.0 {
+                    (k * delta + c * rate + k_bottom * (delta - bottom_out).max(0.0)).max(0.0)
+                } else {
+                    0.0
+                };
+                let tolerance = 1e-12 * (k * delta.abs() + c * rate.abs() + k_bottom);
+                assert!(
+                    (force - expected).abs() <= tolerance,
+                    "{v}, {label}: cushion.force {force:?}, the law gives {expected:?}"
+                );
+            }
+            // Entering event mode again and again at the same instant.
+            for again in 0..5 {
+                me.enter_event_mode();
+                let rounds = me.settle(label);
+                assert_eq!(rounds, 1, "{v}, {label}, again {again}: settled already");
+                me.enter_continuous_time_mode();
+                assert_eq!(me.derivatives(), rates, "{v}, {label}, again {again}");
+                assert_eq!(me.indicators(), z, "{v}, {label}, again {again}");
+            }
+        }
+        me.reset();
+        assert_eq!(start(&me), fresh_rates, "{v}: after reset");
+        assert_eq!(me.states(), x0, "{v}: after reset");
     }
 }
