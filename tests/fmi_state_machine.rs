@@ -24,6 +24,10 @@ use fmi_support::{Fmu, vr};
 use spine_ejection::fmi2::interface::{GUID, STATE_COUNT, Start, by_name};
 
 const H: f64 = 1e-3;
+/// The Boolean parameters of the contact cushion: the Model Exchange columns run once more
+/// with all of them on (`...WithContact`), where fmi2NewDiscreteStates /
+/// fmi3UpdateDiscreteStates and the event indicators have a regime to update.
+const CONTACT: [&str; 3] = ["cushion", "cushion.separation", "cushion.bottoming"];
 /// A value reference no variable has.
 const UNKNOWN_VR: u32 = 1_000_000;
 
@@ -97,11 +101,19 @@ mod v2 {
         bytes: Vec<u8>,
     }
 
-    fn reach(interface: Interface, state: State) -> Session {
+    /// A fresh instance brought to `state`; with `contact`, the cushion with separation and
+    /// bottoming on (set while Instantiated), so that the event functions have events to
+    /// handle.
+    fn reach(interface: Interface, state: State, contact: bool) -> Session {
         let fmu = Fmu::try_new("table", interface.fmu_type(), GUID, None, false, |_| {})
             .0
             .expect("instantiates");
         let c = fmu.c;
+        if contact {
+            for name in CONTACT {
+                assert_eq!(fmu.set_boolean(name, true), fmi2OK, "{name}");
+            }
+        }
         let ok =
             |s: fmi2Status, what: &str| assert_eq!(s, fmi2OK, "{what} on the way to {state:?}");
         unsafe {
@@ -386,8 +398,8 @@ mod v2 {
         }
     }
 
-    fn check(interface: Interface, state: State, f: F, cells: &mut Cells) {
-        let mut s = reach(interface, state);
+    fn check(interface: Interface, state: State, f: F, contact: bool, cells: &mut Cells) {
+        let mut s = reach(interface, state, contact);
         let name = format!("fmi2{f:?}");
         let at = format!("{name} on {interface:?} in {state:?}");
         let expected = if allowed(f, interface, state) {
@@ -437,20 +449,26 @@ mod v2 {
     /// One test per cell, and one that the table covers every function and state.
     pub(super) fn trials() -> Vec<Trial> {
         let mut trials = Vec::new();
-        for interface in [CoSimulation, ModelExchange] {
+        let mut cells = 0;
+        for (interface, contact) in [
+            (CoSimulation, false),
+            (ModelExchange, false),
+            (ModelExchange, true),
+        ] {
+            let with = if contact { "WithContact" } else { "" };
             for &state in reachable(interface) {
                 for &(f, _, _) in TABLE {
-                    let name = format!("fmi2::{interface:?}::{state:?}::{f:?}");
+                    let name = format!("fmi2::{interface:?}{with}::{state:?}::{f:?}");
                     trials.push(Trial::test(name, move || {
                         let mut cells = Cells::default();
-                        check(interface, state, f, &mut cells);
+                        check(interface, state, f, contact, &mut cells);
                         assert_eq!(cells.checked, 1);
                         cells.verdict()
                     }));
+                    cells += usize::from(!contact);
                 }
             }
         }
-        let cells = trials.len();
         trials.push(Trial::test(
             "fmi2::the_table_has_every_function_and_state",
             move || {
@@ -545,10 +563,22 @@ mod v3 {
         }
     }
 
-    fn reach(model_exchange: bool, column: Column) -> Session {
+    /// A fresh instance brought to the column's state; with `contact`, the cushion with
+    /// separation and bottoming on (set while Instantiated).
+    fn reach(model_exchange: bool, column: Column, contact: bool) -> Session {
         let recorder = Box::<Recorder>::default();
         let i = unsafe { instantiate(model_exchange, &recorder) };
         assert!(!i.is_null(), "{:?}", recorder.messages.lock().unwrap());
+        if contact {
+            for name in CONTACT {
+                let r = vr(name);
+                assert_eq!(
+                    unsafe { fmi3SetBoolean(i, &r, 1, &true, 1) },
+                    fmi3OK,
+                    "{name}"
+                );
+            }
+        }
         let state = column.state;
         let ok =
             |s: fmi3Status, what: &str| assert_eq!(s, fmi3OK, "{what} on the way to {column:?}");
@@ -944,8 +974,8 @@ mod v3 {
         }
     }
 
-    fn check(model_exchange: bool, column: Column, f: F, cells: &mut Cells) {
-        let mut s = reach(model_exchange, column);
+    fn check(model_exchange: bool, column: Column, f: F, contact: bool, cells: &mut Cells) {
+        let mut s = reach(model_exchange, column, contact);
         let name = format!("fmi3{f:?}");
         let interface = if model_exchange { "ME" } else { "CS" };
         let at = format!("{name} on {interface} in {column:?}");
@@ -995,11 +1025,12 @@ mod v3 {
     /// One test per cell, and one that the table covers every function and state.
     pub(super) fn trials() -> Vec<Trial> {
         let mut trials = Vec::new();
-        for model_exchange in [false, true] {
-            let interface = if model_exchange {
-                "ModelExchange"
-            } else {
-                "CoSimulation"
+        let mut cells = 0;
+        for (model_exchange, contact) in [(false, false), (true, false), (true, true)] {
+            let interface = match (model_exchange, contact) {
+                (false, _) => "CoSimulation",
+                (true, false) => "ModelExchange",
+                (true, true) => "ModelExchangeWithContact",
             };
             for column in columns(model_exchange) {
                 let by_error = if column.by_error { "ByError" } else { "" };
@@ -1007,14 +1038,14 @@ mod v3 {
                     let name = format!("fmi3::{interface}::{:?}{by_error}::{f:?}", column.state);
                     trials.push(Trial::test(name, move || {
                         let mut cells = Cells::default();
-                        check(model_exchange, column, f, &mut cells);
+                        check(model_exchange, column, f, contact, &mut cells);
                         assert_eq!(cells.checked, 1);
                         cells.verdict()
                     }));
+                    cells += usize::from(!contact);
                 }
             }
         }
-        let cells = trials.len();
         trials.push(Trial::test(
             "fmi3::the_table_has_every_function_and_state",
             move || {
