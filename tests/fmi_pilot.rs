@@ -1209,7 +1209,8 @@ fn on_surface(x0: &[f64], delta: f64, rate: f64) -> Vec<f64> {
 /// five times over, needs no round beyond the first and leaves the derivatives bit for bit;
 /// derivatives and indicators are finite under OK; off the surfaces `cushion.force` is the
 /// contact law's max(0, k·δ + c·δ̇ + k_bottom·max(0, δ − bottom_out)) for δ > 0, else 0,
-/// evaluated here. After fmi2Reset / fmi3Reset the instance runs as a fresh one, bit for bit.
+/// evaluated here. After fmi2Reset / fmi3Reset in the middle of event iteration the instance
+/// runs as a fresh one, bit for bit.
 #[test]
 fn model_exchange_event_mode_at_hostile_moments() {
     for v3 in [false, true] {
@@ -1293,6 +1294,13 @@ fn model_exchange_event_mode_at_hostile_moments() {
                 assert_eq!(me.indicators(), z, "{v}, {label}, again {again}");
             }
         }
+        // The last case left the pelvis airborne: back in the cushion, the first round of
+        // event iteration changes the regime and asks for another, and the instance is reset
+        // in the middle of the iteration.
+        me.set_states(&on_surface(&x0, 0.01, 0.0));
+        me.enter_event_mode();
+        let (ok, needed, _) = me.update();
+        assert!(ok && needed, "{v}: the landing changes the regime");
         me.reset();
         assert_eq!(start(&me), fresh_rates, "{v}: after reset");
         assert_eq!(me.states(), x0, "{v}: after reset");
