@@ -845,7 +845,8 @@ not_provided!(
 );
 
 on_instance! {
-    /// There are no discrete states and no events: nothing to update.
+    /// Event iteration: the contact cushion's regime moves to where the motion goes (the
+    /// interface's `new_discrete_states`); no continuous state changes and no time event is due.
     fn fmi3UpdateDiscreteStates(
         instance: fmi3Instance,
         discreteStatesNeedUpdate: *mut fmi3Boolean,
