@@ -106,8 +106,13 @@ fn simulate<'py>(
         columns.push(try_vec(n, &q.name())?);
     }
     let cancel = AtomicBool::new(false);
-    let (quantities, outputs) = interruptible(py, &cancel, || {
-        simulate_samples_cancellable(&t, &input, &parameters, Path::new(base), &cancel)
+    // The columns are filled on the worker too: for millions of samples that takes as long as
+    // the run, and Ctrl-C must stop it as promptly.
+    let (quantities, columns) = interruptible(py, &cancel, || {
+        let (quantities, outputs) =
+            simulate_samples_cancellable(&t, &input, &parameters, Path::new(base), &cancel)?;
+        let columns = fill_columns(&quantities, &outputs, columns, &cancel);
+        Ok::<_, spine_ejection::Error>((quantities, columns))
     })?
     .map_err(|e| match e {
         spine_ejection::Error::InvalidInput(m) if m.contains("not enough memory") => {
@@ -117,11 +122,31 @@ fn simulate<'py>(
     })?;
     let result = PyDict::new(py);
     result.set_item("time", t.into_pyarray(py))?;
-    for (q, mut values) in quantities.into_iter().zip(columns) {
-        values.extend(outputs.iter().map(|o| o.get(q)));
+    for (q, values) in quantities.into_iter().zip(columns) {
         result.set_item(q.name(), values.into_pyarray(py))?;
     }
     Ok(result)
+}
+
+/// `columns` (one per quantity, empty, with room for every sample) filled from `outputs` block
+/// by block of samples, so that a block's outputs stay in cache while every column takes its
+/// values; it stops early once `cancel` is set (the caller then keeps nothing).
+fn fill_columns(
+    quantities: &[Quantity],
+    outputs: &[spine_ejection::Outputs],
+    mut columns: Vec<Vec<f64>>,
+    cancel: &AtomicBool,
+) -> Vec<Vec<f64>> {
+    const BLOCK: usize = 1024;
+    for block in outputs.chunks(BLOCK) {
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
+        for (&q, column) in quantities.iter().zip(&mut columns) {
+            column.extend(block.iter().map(|o| o.get(q)));
+        }
+    }
+    columns
 }
 
 /// parameters() -> [(name, unit, type, start, min, max, description)]: the model's parameter

@@ -131,7 +131,7 @@ LONG_SWEEP = """
 
 LONG_WORK = {
     "sweep": "se.sweep(long)",
-    # 2·10⁶ samples: about 10 s of work.
+    # 2·10⁶ samples: about 4 s of work on the 2-core machine, the run and its columns.
     "simulate": "import numpy as np; n = 2 * 10**6; se.simulate(np.arange(n) * 1e-4, "
                 "np.full(n, 50.0))",
 }
