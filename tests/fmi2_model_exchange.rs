@@ -38,29 +38,6 @@ fn to_continuous(fmu: &Fmu) {
     assert_eq!(unsafe { fmi2EnterContinuousTimeMode(fmu.c) }, fmi2OK);
 }
 
-fn states(fmu: &Fmu) -> Vec<f64> {
-    let mut x = vec![f64::NAN; NX];
-    assert_eq!(
-        unsafe { fmi2GetContinuousStates(fmu.c, x.as_mut_ptr(), NX) },
-        fmi2OK
-    );
-    x
-}
-
-fn set_states(fmu: &Fmu, x: &[f64]) {
-    let s = unsafe { fmi2SetContinuousStates(fmu.c, x.as_ptr(), x.len()) };
-    assert_eq!(s, fmi2OK, "{:?}", fmu.errors());
-}
-
-fn derivatives(fmu: &Fmu) -> Vec<f64> {
-    let mut d = vec![f64::NAN; NX];
-    assert_eq!(
-        unsafe { fmi2GetDerivatives(fmu.c, d.as_mut_ptr(), NX) },
-        fmi2OK
-    );
-    d
-}
-
 fn model(cushion: bool, gravity: f64) -> SpineModel {
     let options = ModelOptions {
         cushion: cushion.then_some(Cushion::VAN_TOEN_MEAN),
@@ -91,7 +68,7 @@ fn mid_pulse(cushion: bool, gravity: f64) -> (Vec<f64>, f64) {
 fn model_exchange_calling_sequence_and_derivatives_at_rest() {
     let fmu = me(false, 0.0);
     to_continuous(&fmu);
-    assert!(states(&fmu).iter().all(|x| *x == 0.0));
+    assert!(fmu.states().iter().all(|x| *x == 0.0));
     let mut nominals = vec![0.0; NX];
     assert_eq!(
         unsafe { fmi2GetNominalsOfContinuousStates(fmu.c, nominals.as_mut_ptr(), NX) },
@@ -107,7 +84,7 @@ fn model_exchange_calling_sequence_and_derivatives_at_rest() {
     assert_eq!(z, [1.0; 3]);
     assert_eq!(fmu.set_real("seat_acceleration", 100.0), fmi2OK);
     assert_eq!(unsafe { fmi2SetTime(fmu.c, 0.01) }, fmi2OK);
-    let d = derivatives(&fmu);
+    let d = fmu.derivatives();
     for i in 0..25 {
         assert_eq!(d[i], 0.0);
         assert!(
@@ -192,9 +169,9 @@ fn derivatives_are_the_core_equations() {
         let fmu = me(cushion, gravity);
         to_continuous(&fmu);
         let (x, a) = mid_pulse(cushion, gravity);
-        set_states(&fmu, &x);
+        fmu.set_states(&x);
         assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
-        let d = derivatives(&fmu);
+        let d = fmu.derivatives();
         let m = model(cushion, gravity);
         let n = m.dof();
         let mut acc = vec![0.0; n];
@@ -227,23 +204,6 @@ fn state_vrs() -> Vec<fmi2ValueReference> {
 
 fn derivative_vrs() -> Vec<fmi2ValueReference> {
     STATE_VECTOR.iter().map(|s| s.derivative).collect()
-}
-
-fn directional(fmu: &Fmu, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
-    let mut out = vec![f64::NAN; unknowns.len()];
-    let status = unsafe {
-        fmi2GetDirectionalDerivative(
-            fmu.c,
-            unknowns.as_ptr(),
-            unknowns.len(),
-            knowns.as_ptr(),
-            knowns.len(),
-            seed.as_ptr(),
-            out.as_mut_ptr(),
-        )
-    };
-    assert_eq!(status, fmi2OK, "{:?}", fmu.errors());
-    out
 }
 
 /// Uniform in [-1, 1].
@@ -280,7 +240,7 @@ fn model_exchange_directional_derivatives_agree_with_finite_differences() {
         let fmu = me(cushion, gravity);
         to_continuous(&fmu);
         let (x, a) = mid_pulse(cushion, gravity);
-        set_states(&fmu, &x);
+        fmu.set_states(&x);
         assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
         let mut nominals = vec![0.0; NX];
         unsafe { fmi2GetNominalsOfContinuousStates(fmu.c, nominals.as_mut_ptr(), NX) };
@@ -290,9 +250,9 @@ fn model_exchange_directional_derivatives_agree_with_finite_differences() {
         unknowns.extend(output_vrs());
         let names: Vec<String> = unknowns.iter().map(|v| name_of(*v)).collect();
         let evaluate = |x: &[f64], a: f64| -> Vec<f64> {
-            set_states(&fmu, x);
+            fmu.set_states(x);
             assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
-            let mut y = derivatives(&fmu);
+            let mut y = fmu.derivatives();
             y.extend(fmu.get_reals(&output_vrs()));
             y
         };
@@ -301,9 +261,9 @@ fn model_exchange_directional_derivatives_agree_with_finite_differences() {
                 .map(|k| nominals[k] * symmetric(&mut random))
                 .collect();
             seed.push(100.0 * symmetric(&mut random));
-            set_states(&fmu, &x);
+            fmu.set_states(&x);
             assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
-            let exact = directional(&fmu, &unknowns, &knowns, &seed);
+            let exact = fmu.directional(&unknowns, &knowns, &seed);
             let eps = 1e-4;
             let shifted = |s: f64| {
                 let xs: Vec<f64> = x.iter().zip(&seed).map(|(x, d)| x + s * d).collect();
@@ -339,7 +299,7 @@ fn jacobian_sparsity_is_within_the_declared_dependencies() {
         let fmu = me(cushion, gravity);
         to_continuous(&fmu);
         let (x, a) = mid_pulse(cushion, gravity);
-        set_states(&fmu, &x);
+        fmu.set_states(&x);
         assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
         let mut unknowns = derivative_vrs();
         unknowns.extend(output_vrs());
@@ -347,7 +307,7 @@ fn jacobian_sparsity_is_within_the_declared_dependencies() {
         knowns.push(vr("seat_acceleration"));
         let mut used = BTreeSet::new();
         for &k in &knowns {
-            let column = directional(&fmu, &unknowns, &[k], &[1.0]);
+            let column = fmu.directional(&unknowns, &[k], &[1.0]);
             for (&u, d) in unknowns.iter().zip(&column) {
                 if *d != 0.0 {
                     assert!(
@@ -396,7 +356,7 @@ fn co_simulation_directional_derivatives_are_with_respect_to_the_input() {
     let unknowns = output_vrs();
     let names: Vec<String> = unknowns.iter().map(|v| name_of(*v)).collect();
     let input = vr("seat_acceleration");
-    let exact = directional(&fmu, &unknowns, &[input], &[1.0]);
+    let exact = fmu.directional(&unknowns, &[input], &[1.0]);
     let eps = 1.0;
     assert_eq!(fmu.set_real("seat_acceleration", a + eps), fmi2OK);
     let plus = fmu.get_reals(&unknowns);
@@ -523,19 +483,19 @@ impl LastTime for Fmu {
 fn euler(fmu: &Fmu, t0: f64, steps: usize, h: f64) -> Vec<f64> {
     let mut t = t0;
     for _ in 0..steps {
-        let x = states(fmu);
-        let d = derivatives(fmu);
+        let x = fmu.states();
+        let d = fmu.derivatives();
         t += h;
         assert_eq!(unsafe { fmi2SetTime(fmu.c, t) }, fmi2OK);
         let next: Vec<f64> = x.iter().zip(&d).map(|(x, d)| x + h * d).collect();
-        set_states(fmu, &next);
+        fmu.set_states(&next);
         let (mut e, mut s) = (0, 0);
         assert_eq!(
             unsafe { fmi2CompletedIntegratorStep(fmu.c, fmi2True, &mut e, &mut s) },
             fmi2OK
         );
     }
-    let mut y = states(fmu);
+    let mut y = fmu.states();
     y.extend(fmu.get_reals(&output_vrs()));
     y
 }
@@ -576,13 +536,13 @@ fn dri_max_in_model_exchange_is_the_peak_over_accepted_steps() {
     let mut dri = spine_ejection::dri::DriModel::default();
     let mut s = [0.0; 2];
     let mut exact_peak: f64 = 0.0;
-    let mut x = states(&fmu);
+    let mut x = fmu.states();
     for k in 1..=40 {
         exact_peak = exact_peak.max(dri.advance(&mut s, 2e-3, 98.0665, 98.0665));
         assert_eq!(unsafe { fmi2SetTime(fmu.c, k as f64 * 2e-3) }, fmi2OK);
         x[52] = s[0];
         x[53] = s[1];
-        set_states(&fmu, &x);
+        fmu.set_states(&x);
         let (mut e, mut t) = (0, 0);
         assert_eq!(
             unsafe { fmi2CompletedIntegratorStep(fmu.c, fmi2True, &mut e, &mut t) },
@@ -597,7 +557,7 @@ fn dri_max_in_model_exchange_is_the_peak_over_accepted_steps() {
     );
     // It never falls below the current DRI, even between accepted steps.
     x[52] = 1.0;
-    set_states(&fmu, &x);
+    fmu.set_states(&x);
     assert_eq!(fmu.get_real("DRI_max"), fmu.get_real("DRI"));
     assert!(
         Quantity::all(true).contains(&Quantity::DriMax),

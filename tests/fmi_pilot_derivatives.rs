@@ -45,42 +45,6 @@ fn settle(fmu: &Fmu) {
     assert_eq!(unsafe { fmi2EnterContinuousTimeMode(fmu.c) }, fmi2OK);
 }
 
-fn states(fmu: &Fmu) -> Vec<f64> {
-    let mut x = vec![f64::NAN; NX];
-    let status = unsafe { fmi2GetContinuousStates(fmu.c, x.as_mut_ptr(), NX) };
-    assert_eq!(status, fmi2OK);
-    x
-}
-
-fn set_states(fmu: &Fmu, x: &[f64]) {
-    let status = unsafe { fmi2SetContinuousStates(fmu.c, x.as_ptr(), x.len()) };
-    assert_eq!(status, fmi2OK, "{:?}", fmu.errors());
-}
-
-fn derivatives(fmu: &Fmu) -> Vec<f64> {
-    let mut d = vec![f64::NAN; NX];
-    let status = unsafe { fmi2GetDerivatives(fmu.c, d.as_mut_ptr(), NX) };
-    assert_eq!(status, fmi2OK);
-    d
-}
-
-fn directional(fmu: &Fmu, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
-    let mut out = vec![f64::NAN; unknowns.len()];
-    let status = unsafe {
-        fmi2GetDirectionalDerivative(
-            fmu.c,
-            unknowns.as_ptr(),
-            unknowns.len(),
-            knowns.as_ptr(),
-            knowns.len(),
-            seed.as_ptr(),
-            out.as_mut_ptr(),
-        )
-    };
-    assert_eq!(status, fmi2OK, "{:?}", fmu.errors());
-    out
-}
-
 fn name_of(vr: u32) -> String {
     VARIABLES
         .iter()
@@ -155,9 +119,9 @@ fn check_at(fmu: &Fmu, x: &[f64], input: f64, what: &str, skip: &[&str]) -> Vec<
     unknowns.extend(&outputs);
     let names: Vec<String> = unknowns.iter().map(|&v| name_of(v)).collect();
     let evaluate = |x: &[f64], a: f64| -> Vec<f64> {
-        set_states(fmu, x);
+        fmu.set_states(x);
         assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
-        let mut y = derivatives(fmu);
+        let mut y = fmu.derivatives();
         y.extend(fmu.get_reals(&outputs));
         y
     };
@@ -167,7 +131,7 @@ fn check_at(fmu: &Fmu, x: &[f64], input: f64, what: &str, skip: &[&str]) -> Vec<
     let mut failures = Vec::new();
     for (s, seed) in seeds.iter().enumerate() {
         evaluate(x, input);
-        let exact = directional(fmu, &unknowns, &knowns, seed);
+        let exact = fmu.directional(&unknowns, &knowns, seed);
         let shifted = |h: f64| {
             let xs: Vec<f64> = x.iter().zip(seed).map(|(x, d)| x + h * d).collect();
             evaluate(&xs, input + h * seed[NX])
@@ -220,7 +184,7 @@ fn assert_levels(values: &[(String, f64)], what: &str) {
 #[test]
 fn linear_cushion_derivatives_agree_with_finite_differences() {
     let fmu = instance(false, false);
-    let rest = states(&fmu);
+    let rest = fmu.states();
     for shift in [0.0, -0.01] {
         let x = shaped(&rest, shift);
         let values = check_at(
@@ -245,7 +209,7 @@ fn linear_cushion_derivatives_agree_with_finite_differences() {
 fn contact_law_derivatives_agree_with_finite_differences_in_each_regime() {
     for (separation, bottoming) in [(true, true), (true, false), (false, true)] {
         let fmu = instance(separation, bottoming);
-        let rest = states(&fmu);
+        let rest = fmu.states();
         let delta_rest = -rest[PELVIS];
         // Pelvis compression 5 cm above the seat, 15 mm, 45 mm (bottomed beyond 30 mm).
         for (delta, regime) in [(-0.05, "airborne"), (0.015, "contact"), (0.045, "bottomed")] {
@@ -257,7 +221,7 @@ fn contact_law_derivatives_agree_with_finite_differences_in_each_regime() {
             // so that DRI_max follows DRI there rather than sitting at its kink.
             let mut event = x.clone();
             event[52] *= 0.5;
-            set_states(&fmu, &event);
+            fmu.set_states(&event);
             assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, fmi2OK);
             settle(&fmu);
             let what = format!("separation {separation}, bottoming {bottoming}, {regime}");
@@ -281,9 +245,9 @@ fn contact_law_derivatives_agree_with_finite_differences_in_each_regime() {
 #[test]
 fn running_outputs_at_an_accepted_point() {
     let fmu = instance(true, true);
-    let rest = states(&fmu);
+    let rest = fmu.states();
     let x = shaped(&rest, -rest[PELVIS] - 0.045);
-    set_states(&fmu, &x);
+    fmu.set_states(&x);
     assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, fmi2OK);
     settle(&fmu);
     // The current point accepted: risk_max is the largest risk now.
@@ -318,7 +282,7 @@ fn running_outputs_at_an_accepted_point() {
         vr("DRI_injury_probability"),
     ];
     for seed in &seeds {
-        let d = directional(&fmu, &running, &knowns, seed);
+        let d = fmu.directional(&running, &knowns, seed);
         assert_eq!(d[0], 0.0, "risk_max");
         // At the kink DRI_max = DRI both follow DRI, and the probability DRI_max.
         assert_eq!(d[2], d[1], "DRI_max");
@@ -340,9 +304,9 @@ fn running_outputs_at_an_accepted_point() {
 #[test]
 fn injury_probability_is_that_of_the_dri_max_reported() {
     let fmu = instance(true, true);
-    let rest = states(&fmu);
+    let rest = fmu.states();
     let x = shaped(&rest, -rest[PELVIS] - 0.015);
-    set_states(&fmu, &x);
+    fmu.set_states(&x);
     let dri = fmu.get_real("DRI");
     assert_eq!(fmu.get_real("DRI_max"), dri);
     assert_eq!(

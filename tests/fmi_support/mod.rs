@@ -11,7 +11,7 @@ use std::process::{Child, Command, Stdio};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use spine_ejection::fmi2::interface::{GUID, VARIABLES, by_name};
+use spine_ejection::fmi2::interface::{GUID, STATE_VECTOR, VARIABLES, by_name};
 use spine_ejection::fmi2::*;
 use spine_ejection::interface::description::LOG_CATEGORIES;
 use spine_ejection::{Pulse, Quantity, Solver, SpineModel, simulate};
@@ -299,6 +299,48 @@ impl Fmu {
         let status = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         assert_eq!(status, fmi2OK, "{:?}", self.errors());
         values
+    }
+
+    /// Model Exchange: the continuous states.
+    pub fn states(&self) -> Vec<f64> {
+        let n = STATE_VECTOR.len();
+        let mut x = vec![f64::NAN; n];
+        let status = unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), n) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        x
+    }
+
+    /// Model Exchange: sets the continuous states.
+    pub fn set_states(&self, x: &[f64]) {
+        let status = unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+    }
+
+    /// Model Exchange: the states' derivatives.
+    pub fn derivatives(&self) -> Vec<f64> {
+        let n = STATE_VECTOR.len();
+        let mut d = vec![f64::NAN; n];
+        let status = unsafe { fmi2GetDerivatives(self.c, d.as_mut_ptr(), n) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        d
+    }
+
+    /// fmi2GetDirectionalDerivative of `unknowns` along `seed` over `knowns`.
+    pub fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Vec<f64> {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        out
     }
 
     pub fn set_input_derivative(&self, derivative: f64) -> fmi2Status {
