@@ -87,8 +87,9 @@ fn real_outputs() -> Vec<fmi2ValueReference> {
         .collect()
 }
 
-fn set_fmi2(fmu: &Fmu) {
-    for (name, value) in SETTINGS {
+/// Sets each of `settings` through FMI 2.0, each expected to be accepted.
+fn apply_fmi2(fmu: &Fmu, settings: &[(&str, Value)]) {
+    for &(name, value) in settings {
         let status = match value {
             Value::Boolean(b) => fmu.set_boolean(name, b),
             Value::Real(x) => fmu.set_real(name, x),
@@ -176,7 +177,7 @@ fn the_new_variables_exist_with_their_types_in_both_descriptions() {
 fn fmi2_co_simulation_with_contact_equals_the_core() {
     let reference = core_run();
     let fmu = Fmu::new(false);
-    set_fmi2(&fmu);
+    apply_fmi2(&fmu, &SETTINGS);
     fmu.initialize();
     let outputs = real_outputs();
     let force = outputs
@@ -215,8 +216,9 @@ fn fmi2_co_simulation_with_contact_equals_the_core() {
     assert!(reference.last().unwrap().1 >= 0);
 }
 
-fn set_fmi3(fmu: &Fmu3) {
-    for (name, value) in SETTINGS {
+/// Sets each of `settings` through FMI 3.0, each expected to be accepted.
+fn apply_fmi3(fmu: &Fmu3, settings: &[(&str, Value)]) {
+    for &(name, value) in settings {
         let vr: fmi3ValueReference = vr(name);
         let status: fmi3Status = match value {
             Value::Boolean(b) => unsafe { fmi3SetBoolean(fmu.instance, &vr, 1, &b, 1) },
@@ -232,7 +234,7 @@ fn set_fmi3(fmu: &Fmu3) {
 fn fmi3_co_simulation_with_contact_equals_the_core() {
     let reference = core_run();
     let fmu = Fmu3::new(false);
-    set_fmi3(&fmu);
+    apply_fmi3(&fmu, &SETTINGS);
     fmu.initialize();
     let outputs = real_outputs();
     for (k, (expected, level)) in reference.iter().enumerate() {
@@ -259,7 +261,7 @@ fn fmi3_co_simulation_with_contact_equals_the_core() {
 #[test]
 fn fmi2_fmu_states_carry_the_contact_regime() {
     let fmu = Fmu::new(false);
-    set_fmi2(&fmu);
+    apply_fmi2(&fmu, &SETTINGS);
     fmu.initialize();
     let outputs = real_outputs();
     let force = outputs
@@ -297,7 +299,7 @@ fn fmi2_fmu_states_carry_the_contact_regime() {
     assert_eq!(fmu.set_state(state), fmi2OK, "{:?}", fmu.errors());
     assert_eq!(run(&fmu, k), went_on);
     let other = Fmu::new(false);
-    set_fmi2(&other);
+    apply_fmi2(&other, &SETTINGS);
     other.initialize();
     let restored = other.deserialize(&bytes).expect("the bytes deserialise");
     assert_eq!(other.set_state(restored), fmi2OK, "{:?}", other.errors());
@@ -317,7 +319,7 @@ fn fmi2_model_exchange_event_indicators_and_event_iteration() {
             .unwrap();
         assert_eq!(fmu.set_boolean("cushion", true), fmi2OK);
         if contact {
-            set_fmi2(&fmu);
+            apply_fmi2(&fmu, &SETTINGS);
         }
         fmu.initialize();
         let mut info = fmi2EventInfo::default();
@@ -388,7 +390,7 @@ fn fmi2_model_exchange_event_indicators_and_event_iteration() {
 #[test]
 fn fmi3_model_exchange_declares_and_returns_the_event_indicators() {
     let fmu = Fmu3::new(true);
-    set_fmi3(&fmu);
+    apply_fmi3(&fmu, &SETTINGS);
     fmu.initialize();
     let mut n = 0usize;
     assert_eq!(
@@ -449,29 +451,6 @@ fn all_reals() -> Vec<fmi2ValueReference> {
         .collect()
 }
 
-fn set_chatter_fmi2(fmu: &Fmu) {
-    for (name, value) in CHATTER {
-        let status = match value {
-            Value::Boolean(b) => fmu.set_boolean(name, b),
-            Value::Real(x) => fmu.set_real(name, x),
-            Value::Integer(i) => fmu.set_integer(name, i),
-        };
-        assert_eq!(status, fmi2OK, "{name}: {:?}", fmu.errors());
-    }
-}
-
-fn set_chatter_fmi3(fmu: &Fmu3) {
-    for (name, value) in CHATTER {
-        let vr: fmi3ValueReference = vr(name);
-        let status: fmi3Status = match value {
-            Value::Boolean(b) => unsafe { fmi3SetBoolean(fmu.instance, &vr, 1, &b, 1) },
-            Value::Real(x) => fmu.set(vr, x),
-            Value::Integer(_) => unreachable!(),
-        };
-        assert_eq!(status, fmi3OK, "{name}: {:?}", fmu.errors());
-    }
-}
-
 /// How often the contact switched over a run sampled at the end of each step (lift-off or
 /// landing: the cushion force becomes or stops being 0; bottoming: the compression crosses
 /// `cushion.bottom_out`). Sampled, it counts at most the switches there were.
@@ -502,7 +481,7 @@ fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
     let all = all_reals();
     let kicked = || {
         let fmu = Fmu::new(false);
-        set_chatter_fmi2(&fmu);
+        apply_fmi2(&fmu, &CHATTER);
         fmu.initialize();
         assert_eq!(fmu.set_real("seat_acceleration", KICK_ACCELERATION), fmi2OK);
         assert_eq!(fmu.do_step(0.0, 0.05), fmi2OK, "{:?}", fmu.errors());
@@ -620,7 +599,7 @@ fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
     let all = all_reals();
     let kicked = || {
         let fmu = Fmu3::new(false);
-        set_chatter_fmi3(&fmu);
+        apply_fmi3(&fmu, &CHATTER);
         fmu.initialize();
         assert_eq!(fmu.set(vr("seat_acceleration"), KICK_ACCELERATION), fmi3OK);
         assert_eq!(fmu.step(0.0, 0.05).0, fmi3OK, "{:?}", fmu.errors());
@@ -719,14 +698,7 @@ fn a_long_contact_step_equals_short_steps() {
     ];
     let kicked = || {
         let fmu = Fmu::new(false);
-        for (name, value) in settings {
-            let status = match value {
-                Value::Boolean(b) => fmu.set_boolean(name, b),
-                Value::Real(x) => fmu.set_real(name, x),
-                Value::Integer(i) => fmu.set_integer(name, i),
-            };
-            assert_eq!(status, fmi2OK);
-        }
+        apply_fmi2(&fmu, &settings);
         fmu.initialize();
         assert_eq!(fmu.set_real("seat_acceleration", KICK_ACCELERATION), fmi2OK);
         assert_eq!(fmu.do_step(0.0, 0.05), fmi2OK);
@@ -797,7 +769,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
     let all = all_reals();
     let parameters = new_parameter_ranges();
     let run_cs = |fmu: &Fmu, label: &str| {
-        set_fmi2(fmu);
+        apply_fmi2(fmu, &SETTINGS);
         fmu.initialize();
         for k in 0..300 {
             let t = k as f64 * STEP;
@@ -833,7 +805,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
                 .0
                 .unwrap();
             assert_eq!(me.set_real(name, value), fmi2OK);
-            set_fmi2(&me);
+            apply_fmi2(&me, &SETTINGS);
             me.initialize();
             let mut info = fmi2EventInfo::default();
             let mut rounds = 0;
@@ -893,7 +865,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
 fn fmi3_new_parameters_at_and_past_the_ends_of_their_ranges() {
     let all = all_reals();
     let run_cs = |fmu: &Fmu3, label: &str| {
-        set_fmi3(fmu);
+        apply_fmi3(fmu, &SETTINGS);
         fmu.initialize();
         for k in 0..300 {
             let t = k as f64 * STEP;
@@ -1034,11 +1006,11 @@ impl Me {
     fn settings_and_initialize(&self) {
         match self {
             Me::V2(f) => {
-                set_fmi2(f);
+                apply_fmi2(f, &SETTINGS);
                 f.initialize();
             }
             Me::V3(f) => {
-                set_fmi3(f);
+                apply_fmi3(f, &SETTINGS);
                 f.initialize();
             }
         }
