@@ -221,9 +221,9 @@ fn final_outputs(model: &SpineModel, pulse: &Pulse, stop: f64, h: f64) -> Output
     history.outputs.last().unwrap().clone()
 }
 
-#[test]
-fn risk_max_and_its_level_are_the_peak_of_a_finely_sampled_run() {
-    let cases = [
+/// The runs `risk_max` is checked on: a name, the model, the pulse and the stop time (s).
+fn risk_cases() -> [(&'static str, SpineModel, Pulse, f64); 3] {
+    [
         (
             "rigid seat, paper's ramp",
             model(None, ContactLaw::default(), 1.0),
@@ -242,8 +242,12 @@ fn risk_max_and_its_level_are_the_peak_of_a_finely_sampled_run() {
             catapult(),
             0.3,
         ),
-    ];
-    for (name, model, pulse, stop) in cases {
+    ]
+}
+
+#[test]
+fn risk_max_and_its_level_are_the_peak_of_a_finely_sampled_run() {
+    for (name, model, pulse, stop) in risk_cases() {
         let (reference, level) = sampled_peak(&model, &pulse, stop, 1e-5);
         // Within the reference's own sampling error (it may miss the curvature over 5 µs),
         // whatever the step.
@@ -403,27 +407,7 @@ fn held_input_peaks(model: &SpineModel, pulse: &Pulse, stop: f64, h: f64, subste
 
 #[test]
 fn risk_max_under_a_held_input_is_the_peak_of_the_same_input_sampled_finely() {
-    let cases = [
-        (
-            "rigid seat, paper's ramp",
-            model(None, ContactLaw::default(), 1.0),
-            Pulse::ramp(2.0, 0.25).unwrap(),
-            0.3,
-        ),
-        (
-            "linear cushion, catapult",
-            model(Some(Cushion::VAN_TOEN_MEAN), ContactLaw::default(), 1.0),
-            catapult(),
-            0.3,
-        ),
-        (
-            "separation and bottoming, catapult",
-            model(Some(soft()), full_law(), 1.0),
-            catapult(),
-            0.3,
-        ),
-    ];
-    for (name, model, pulse, stop) in cases {
+    for (name, model, pulse, stop) in risk_cases() {
         for h in [1e-3, 4e-3] {
             // Sampled every 2 µs: within a few 10⁻⁹ of the peak; the cubic over each step alone
             // misses it by 3·10⁻⁴ on the rigid seat, where the transient after each jump is.
