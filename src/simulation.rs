@@ -235,7 +235,8 @@ impl Simulation {
             regime = contact::law_regime(cushion, options.contact, -x[n - 1], 0.0);
         }
         let v = vec![0.0; n];
-        let peak = RiskPeak::at(&Self::loads_at(model, &x, &v, g));
+        let kernel = LoadKernel::new(model.subject(), model.inverse_strengths());
+        let peak = RiskPeak::at(&loads_of(model, &kernel, &x, &v, g));
         State {
             time: 0.0,
             x,
@@ -250,9 +251,8 @@ impl Simulation {
 
     /// The disc levels' loads at (x, ẋ) under the excitation `u` (seat acceleration plus
     /// gravity).
-    pub(crate) fn loads_at(model: &SpineModel, x: &[f64], v: &[f64], u: f64) -> LevelLoads {
-        let kernel = LoadKernel::new(model.subject(), model.inverse_strengths());
-        loads_of(model, &kernel, x, v, u)
+    pub(crate) fn loads_at(&self, x: &[f64], v: &[f64], u: f64) -> LevelLoads {
+        loads_of(&self.model, &self.kernel, x, v, u)
     }
 
     /// The model being simulated.

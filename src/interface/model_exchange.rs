@@ -5,7 +5,7 @@
 use crate::dri::{dri_derivative, hermite_peak};
 use crate::outputs::{Outputs, Quantity, injury_probability_slope};
 use crate::risk::RiskPeak;
-use crate::simulation::{Simulation, State};
+use crate::simulation::State;
 
 use super::description::NUMBER_OF_EVENT_INDICATORS;
 use super::events;
@@ -68,7 +68,7 @@ impl<S: LogSink> Instance<S> {
         // decides how finely the run is sampled).
         let model = sim.model();
         let u = self.input + model.options().gravity;
-        let risk = RiskPeak::at(&Simulation::loads_at(model, &state.x, &state.v, u));
+        let risk = RiskPeak::at(&sim.loads_at(&state.x, &state.v, u));
         let risen = risk.max > state.risk_max;
         if risen {
             (state.risk_max, state.risk_level) = (risk.max, risk.level);
