@@ -101,6 +101,18 @@ enum Integrator {
     },
 }
 
+impl Integrator {
+    /// The (x, ẋ) of `n` degrees of freedom the last step ended on, before the commit.
+    fn result(&self, n: usize) -> (&[f64], &[f64]) {
+        match self {
+            Integrator::Modal { state, .. } => (state.x(), state.v()),
+            Integrator::Dense { state, .. } => state.as_slice().split_at(n),
+            Integrator::Newmark { integrator, .. } => (integrator.x(), integrator.v()),
+            Integrator::Contact { x, v, .. } => (x, v),
+        }
+    }
+}
+
 /// A model with its integrator and state.
 ///
 /// Discretisations are cached per step size and survive [`Simulation::reset`]; a clone shares
@@ -501,28 +513,11 @@ impl Simulation {
         self.track_risk(h, u_start, a_end + g, start_regime);
         // Commit: the spine's new state sits in the integrator until here.
         let state = &mut self.state;
-        match &mut self.integrator {
-            Integrator::Modal {
-                state: modal,
-                continuable,
-                ..
-            } => {
-                state.x.copy_from_slice(modal.x());
-                state.v.copy_from_slice(modal.v());
-                *continuable = true;
-            }
-            Integrator::Dense { state: s, .. } => {
-                state.x.copy_from_slice(s.rows(0, n).as_slice());
-                state.v.copy_from_slice(s.rows(n, n).as_slice());
-            }
-            Integrator::Newmark { integrator, .. } => {
-                state.x.copy_from_slice(integrator.x());
-                state.v.copy_from_slice(integrator.v());
-            }
-            Integrator::Contact { x, v, .. } => {
-                state.x.copy_from_slice(x);
-                state.v.copy_from_slice(v);
-            }
+        let (x, v) = self.integrator.result(n);
+        state.x.copy_from_slice(x);
+        state.v.copy_from_slice(v);
+        if let Integrator::Modal { continuable, .. } = &mut self.integrator {
+            *continuable = true;
         }
         state.regime = regime;
         state.dri = dri;
@@ -549,19 +544,14 @@ impl Simulation {
         };
         let (model, kernel, state) = (&self.model, &self.kernel, &self.state);
         match &self.integrator {
+            // The modes' padded body arrays go to the kernel as they are.
             Integrator::Modal { state: modal, .. } => {
                 let (x, v) = modal.bodies();
                 let below = support(model, x[n - 1], v[n - 1]);
                 kernel.loads_into(x, v, u_end, below, end_loads);
             }
-            Integrator::Dense { state: s, .. } => {
-                let (x, v) = s.as_slice().split_at(n);
-                *end_loads = loads_of(model, kernel, x, v, u_end);
-            }
-            Integrator::Newmark { integrator, .. } => {
-                *end_loads = loads_of(model, kernel, integrator.x(), integrator.v(), u_end);
-            }
-            Integrator::Contact { x, v, .. } => {
+            integrator => {
+                let (x, v) = integrator.result(n);
                 *end_loads = loads_of(model, kernel, x, v, u_end);
             }
         }
