@@ -18,7 +18,7 @@ use crate::pulse::{Piece, Sampling};
 use crate::risk::{LevelLoads, LoadKernel, MAX_PIECES, RiskPeak, track_risk};
 use crate::simulation::{modal_states_inside, sample_count};
 use crate::subject::{BODY_COUNT, DISC_COUNT, Subject};
-use crate::{Cushion, Error, Outputs, Pulse, Quantity, Simulation};
+use crate::{Cushion, Error, Outputs, Pulse, Quantity, Simulation, State};
 
 /// The largest and smallest sample of every output of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,6 +144,8 @@ fn runs_side_by_side(
     }; LANES];
     let mut last_loads: [Option<(u64, LevelLoads)>; LANES] = [None; LANES];
     let mut between = Vec::with_capacity(MAX_PIECES);
+    // Where a lane's start loads are shifted or computed (kept by reference otherwise).
+    let mut scratch = LevelLoads::ZERO;
     let lane_state = |x: &[Lanes; BODY_COUNT], v: &[Lanes; BODY_COUNT], l: usize| {
         let x: [f64; BODY_COUNT] = std::array::from_fn(|i| x[i].0[l]);
         let v: [f64; BODY_COUNT] = std::array::from_fn(|i| v[i].0[l]);
@@ -222,19 +224,13 @@ fn runs_side_by_side(
                 injury[l] = (dri_max[l], spinal_injury_probability(dri_max[l]));
             }
         }
-        // The levels' loads at a lane's start under `u`, as a run alone takes them: those the
-        // last step ended on, shifted if the input jumped.
-        let start_loads = |last: Option<(u64, LevelLoads)>, u: f64| match last {
-            Some((bits, loads)) if bits == u.to_bits() => loads,
-            Some((bits, loads)) => kernel.shifted(&loads, f64::from_bits(bits), u, true),
-            None => kernel.loads(&start.x, &start.v, u, None),
-        };
         // A lane split by a breakpoint: its pieces through the modes alone, for the states
         // between them (the lanes' step below gives the same end).
         for l in (0..LANES).filter(|&l| !split[l].is_empty()) {
             let (q, qd) = state.lane_modes(l, n);
             modes.restore(&q, &qd, &mut alone);
-            let mut from = start_loads(last_loads[l], split[l][0].start);
+            let u = split[l][0].start;
+            let mut from = *lane_start_loads(&kernel, &last_loads[l], u, &mut scratch, &start);
             let (mut x0, mut v0) = if k == 0 {
                 (start_x, start_v)
             } else {
@@ -284,23 +280,14 @@ fn runs_side_by_side(
         for l in (0..LANES).filter(|&l| split[l].is_empty()) {
             let (x, v) = state.bodies();
             let (u0, u1) = (u_start.0[l], u_end.0[l]);
-            let last = last_loads[l].as_ref();
-            // By reference where the input did not jump: no copy of the loads.
-            let jumped;
-            let from = match last {
-                Some((bits, loads)) if *bits == u0.to_bits() => loads,
-                _ => {
-                    jumped = start_loads(last_loads[l], u0);
-                    &jumped
-                }
-            };
+            let from = lane_start_loads(&kernel, &last_loads[l], u0, &mut scratch, &start);
             let to = lane_loads(x, v, l, u1);
             let h = pieces[l][0].h;
             track_risk(
                 &mut risk[l],
                 h,
                 (from, &to),
-                last.map(|(_, loads)| loads),
+                last_loads[l].as_ref().map(|(_, loads)| loads),
                 &mut between,
                 |pieces, inside| {
                     // The lane's state at the step's start, gathered only when needed.
@@ -346,6 +333,22 @@ fn runs_side_by_side(
             min: min.map(|x| x.0[l]),
         })
         .collect())
+}
+
+/// The levels' loads at a lane's start under `u`, as a run alone takes them
+/// ([`LoadKernel::start_loads`]): from those its last step ended on (`last`), or from the run's
+/// `start` state before its first step.
+fn lane_start_loads<'a>(
+    kernel: &LoadKernel,
+    last: &'a Option<(u64, LevelLoads)>,
+    u: f64,
+    scratch: &'a mut LevelLoads,
+    start: &State,
+) -> &'a LevelLoads {
+    let last = last.as_ref().map(|(bits, loads)| (*bits, loads));
+    kernel.start_loads(last, u, true, scratch, || {
+        kernel.loads(&start.x, &start.v, u, None)
+    })
 }
 
 /// Raises `max` and lowers `min` to `y`, output by output.

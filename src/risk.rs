@@ -90,6 +90,31 @@ impl LoadKernel {
         shifted
     }
 
+    /// The loads at a step's start under the excitation `u`: `last`, the loads the last step
+    /// ended on with their excitation's bits, where the input did not jump; those
+    /// [`Self::shifted`] to `u` where it did; else (no last step) `at_state()`, written into
+    /// `scratch` as a shifted one is.
+    pub fn start_loads<'a>(
+        &self,
+        last: Option<(u64, &'a LevelLoads)>,
+        u: f64,
+        rigid: bool,
+        scratch: &'a mut LevelLoads,
+        at_state: impl FnOnce() -> LevelLoads,
+    ) -> &'a LevelLoads {
+        match last {
+            Some((bits, loads)) if bits == u.to_bits() => loads,
+            Some((bits, loads)) => {
+                *scratch = self.shifted(loads, f64::from_bits(bits), u, rigid);
+                scratch
+            }
+            None => {
+                *scratch = at_state();
+                scratch
+            }
+        }
+    }
+
     /// [`Self::loads`] at every body's (x, ẋ) (the pelvis 0 when it is strapped to the seat),
     /// written in place.
     pub fn loads_into(

@@ -556,19 +556,13 @@ impl Simulation {
             }
         }
         let previous = self.last_loads.map(|_| last);
-        let start_loads = match self.last_loads {
-            Some((_, u)) if u == u_start.to_bits() => last,
-            Some((_, u)) => {
-                // The input jumped: the same state under the new excitation.
-                let rigid = model.options().cushion.is_none();
-                self.start_loads = kernel.shifted(last, f64::from_bits(u), u_start, rigid);
-                &self.start_loads
-            }
-            None => {
-                self.start_loads = loads_of(model, kernel, &state.x, &state.v, u_start);
-                &self.start_loads
-            }
-        };
+        let start_loads = kernel.start_loads(
+            self.last_loads.map(|(_, u)| (u, last)),
+            u_start,
+            model.options().cushion.is_none(),
+            &mut self.start_loads,
+            || loads_of(model, kernel, &state.x, &state.v, u_start),
+        );
         let mut risk = RiskPeak {
             max: state.risk_max,
             level: state.risk_level,
