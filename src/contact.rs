@@ -45,8 +45,13 @@
 //! (where further switches are found the same way), and the rest of the step by the new
 //! regime's dyadic propagators.
 //!
-//! No piece longer than [`MAX_SCREENED_PIECE`] is screened whole: a longer step is walked in
-//! dyadic pieces of at most that length. Limitation: a switching function that leaves and
+//! No piece longer than [`MAX_SCREENED_PIECE`], nor than 1/ω_pelvis with ω_pelvis the pelvis's
+//! fastest rate in any regime of the law (√((K_nn + k_bottom)/m_pelvis) when bottomed), is
+//! screened whole: a longer step is walked in dyadic pieces of at most that length. Over a
+//! piece with ω·w ≤ 1 the cubic Hermite interpolant follows an oscillation of the switching
+//! functions at ω to (ω·w)⁴/384 ≈ 0.3 % of its amplitude; over 1 ms a rigid bottoming pan
+//! (k_bottom = 10⁹ N/m, ω ≈ 7.7·10³ rad/s) completes more than a cycle, in and out of the
+//! bottomed regime between the piece's ends. Limitation: a switching function that leaves and
 //! re-enters its regime within one piece with endpoints and cubic Hermite interpolant all inside
 //! is not detected (an excursion shorter than the curvature of the function over the piece
 //! shows).
@@ -251,6 +256,10 @@ pub struct ContactIntegrator {
     systems: [Option<RegimeSystem>; 3],
     /// Largest ‖generator‖₁ of the regimes, which sets the depth of each step size.
     norm: f64,
+    /// 1/ω_pelvis (s), the span of the pelvis's fastest oscillation in any regime.
+    fastest_span: f64,
+    /// Longest piece screened whole (s): [`MAX_SCREENED_PIECE`] or `fastest_span` if shorter.
+    screened_piece: f64,
     gravity: f64,
     scratch: [DVector<f64>; 2],
 }
@@ -417,6 +426,12 @@ impl ContactIntegrator {
         if !norm.is_finite() {
             return Err(Error::Numerical("the contact system is not finite".into()));
         }
+        // The pelvis's diagonal rate in its stiffest regime: the switching functions are its
+        // compression and force, and a stiff bottoming pan makes it the fastest motion they see.
+        let pelvis_stiffness =
+            k_contact[(n - 1, n - 1)] + law.bottoming.map_or(0.0, |b| b.stiffness);
+        let fastest_span = (masses[n - 1] / pelvis_stiffness).sqrt();
+        let screened_piece = MAX_SCREENED_PIECE.min(fastest_span);
         Ok(Self {
             law,
             n,
@@ -426,6 +441,8 @@ impl ContactIntegrator {
             cushion_damping: cushion.damping,
             systems,
             norm,
+            fastest_span,
+            screened_piece,
             gravity: model.options().gravity,
             scratch: [DVector::zeros(2 * n), DVector::zeros(2 * n)],
         })
@@ -471,6 +488,13 @@ impl ContactIntegrator {
     /// The law this integrator follows.
     pub fn law(&self) -> ContactLaw {
         self.law
+    }
+
+    /// 1/ω_pelvis (s), ω_pelvis = √((K_nn + k_bottom)/m_pelvis) the pelvis's fastest rate in
+    /// any regime of the law: the span over which a cubic through a piece's ends follows the
+    /// contact's fastest motion.
+    pub fn fastest_span(&self) -> f64 {
+        self.fastest_span
     }
 
     /// How many step sizes have their propagators cached, in the regime that has the most.
@@ -945,7 +969,7 @@ impl ContactIntegrator {
             regime: r,
             cushion_force: 0.0,
         };
-        let clean = h <= MAX_SCREENED_PIECE
+        let clean = h <= self.screened_piece
             && self.inside(r, next.as_slice())
             && !self.suspect(r, z.as_slice(), next.as_slice(), u_start, u_end, h);
         if !clean {
@@ -1008,7 +1032,7 @@ impl ContactIntegrator {
         let mut end = DVector::zeros(z.len());
         levels.maps[j as usize].apply(z, u0, u1, &mut end);
         let width = walk.cell * size as f64;
-        if width <= MAX_SCREENED_PIECE
+        if width <= self.screened_piece
             && self.inside(regime, end.as_slice())
             && !self.suspect(regime, z.as_slice(), end.as_slice(), u0, u1, width)
         {

@@ -254,6 +254,7 @@ fn runs_side_by_side(
                 track_risk(
                     &mut risk[l],
                     piece.h,
+                    f64::INFINITY,
                     (&from, &to),
                     previous.as_ref(),
                     &mut between,
@@ -286,6 +287,7 @@ fn runs_side_by_side(
             track_risk(
                 &mut risk[l],
                 h,
+                f64::INFINITY,
                 (from, &to),
                 last_loads[l].as_ref().map(|(_, loads)| loads),
                 &mut between,

@@ -176,6 +176,10 @@ pub const REFINED_PIECE: f64 = 1e-4;
 /// Most pieces a step is cut into for the risks' peak.
 pub const MAX_PIECES: usize = 64;
 
+/// Most pieces a step longer than the motion's trusted span is cut into (bounded work: a 1 s
+/// step on a rigid bottoming pan, k_bottom = 10⁹ N/m, needs about 6·10⁴).
+pub const MAX_FAST_PIECES: usize = 1 << 16;
+
 /// The running maximum of the levels' risks and the level that set it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RiskPeak {
@@ -214,13 +218,23 @@ impl RiskPeak {
 
     /// How many equal pieces a step of `h` is cut into when it needs states inside: a power of
     /// two making each at most [`REFINED_PIECE`], at most [`MAX_PIECES`] (longer pieces beyond
-    /// steps of 6.4 ms).
-    pub fn pieces(h: f64) -> usize {
+    /// steps of 6.4 ms). A step longer than `trusted` (see [`track_risk`]) is cut finer, into
+    /// pieces of at most `trusted`/8, up to [`MAX_FAST_PIECES`].
+    pub fn pieces(h: f64, trusted: f64) -> usize {
         let wanted = (h / REFINED_PIECE).ceil();
-        if wanted >= MAX_PIECES as f64 {
+        let slow = if wanted >= MAX_PIECES as f64 {
             MAX_PIECES
         } else {
             (wanted.max(1.0) as usize).next_power_of_two()
+        };
+        if h <= trusted {
+            return slow;
+        }
+        let fast = (8.0 * h / trusted).ceil();
+        if fast >= MAX_FAST_PIECES as f64 {
+            MAX_FAST_PIECES
+        } else {
+            slow.max((fast as usize).next_power_of_two())
         }
     }
 
@@ -339,20 +353,28 @@ fn peak_bounds(
 /// over the pieces whose inner loads `inside(pieces, between)` gives (a piece that cannot be
 /// taken leaves the whole step's interpolant). `previous` are the loads the last step ended on;
 /// `between` is scratch for the loads inside.
+///
+/// `trusted` is the longest step whose ends can tell its peak: the span of the motion's
+/// fastest oscillation, 1/ω (`f64::INFINITY` where the ends' screen of
+/// [`RiskPeak::advance_from_ends`] covers every motion, as on the chain's own modes). A longer
+/// step is always located on pieces of at most `trusted`/8, over which the cubic Hermite
+/// interpolant follows an oscillation at ω to (1/8)⁴/384 ≈ 6·10⁻⁷ of its amplitude: over a step
+/// of several periods the ends' values and rates say nothing of the peaks between them.
 pub(crate) fn track_risk(
     risk: &mut RiskPeak,
     h: f64,
+    trusted: f64,
     loads: (&LevelLoads, &LevelLoads),
     previous: Option<&LevelLoads>,
     between: &mut Vec<LevelLoads>,
     inside: impl FnOnce(usize, &mut Vec<LevelLoads>) -> Result<(), Error>,
 ) {
     let (start, end) = loads;
-    if risk.advance_from_ends(h, start, end, previous) {
+    if h <= trusted && risk.advance_from_ends(h, start, end, previous) {
         return;
     }
     between.clear();
-    if inside(RiskPeak::pieces(h), between).is_err() || between.is_empty() {
+    if inside(RiskPeak::pieces(h, trusted), between).is_err() || between.is_empty() {
         risk.advance(h, start, end);
         return;
     }

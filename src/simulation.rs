@@ -567,16 +567,23 @@ impl Simulation {
             max: state.risk_max,
             level: state.risk_level,
         };
+        // The contact's fastest motion, a stiff bottoming pan's, can oscillate within a step.
+        let trusted = match &self.integrator {
+            Integrator::Contact { integrator, .. } => integrator.fastest_span(),
+            _ => f64::INFINITY,
+        };
         if !crate::lti::same_step(self.prepared, h) {
             // One piece from rest, for its propagator (so that no later step of this size
             // allocates); a failure shows when a step needs it.
-            let _ = prepare_piece(model, &mut self.refiner, h / RiskPeak::pieces(h) as f64);
+            let piece = h / RiskPeak::pieces(h, trusted) as f64;
+            let _ = prepare_piece(model, &mut self.refiner, piece);
             self.prepared = h;
         }
         let refiner = &mut self.refiner;
         track_risk(
             &mut risk,
             h,
+            trusted,
             (start_loads, end_loads),
             previous,
             &mut self.inside,

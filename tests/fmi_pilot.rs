@@ -1278,3 +1278,101 @@ fn model_exchange_event_mode_at_hostile_moments() {
         assert_eq!(me.states(), x0, "{v}: after reset");
     }
 }
+
+// ------------------------------------------------------------------------------------------
+// Issue 22: a rigid bottoming pan under a held input, every communication step length.
+
+/// The outside reproducer's settings: separation and a rigid bottoming pan 1 mm down.
+const RIGID_PAN: [(&str, Value); 6] = [
+    ("cushion", Value::Boolean(true)),
+    ("cushion.separation", Value::Boolean(true)),
+    ("cushion.bottoming", Value::Boolean(true)),
+    ("cushion.bottom_out", Value::Real(0.001)),
+    ("cushion.k_bottom", Value::Real(1e9)),
+    ("gravity", Value::Real(9.80665)),
+];
+
+/// ±10 g in square halves of `half` s, held over each step.
+fn held_square(t: f64, half: f64) -> f64 {
+    let phase = ((t + 1e-9 * half) / half).floor() as i64;
+    if phase % 2 == 0 { 98.0665 } else { -98.0665 }
+}
+
+/// Every Real output every 10 ms of a 60 ms run at steps of `h`, through `step` (which sets
+/// the input, does the step and returns the outputs).
+fn sampled_outputs(h: f64, mut step: impl FnMut(f64, f64) -> Vec<f64>) -> Vec<Vec<f64>> {
+    let (steps, every) = ((0.06 / h).round() as usize, (0.01 / h).round() as usize);
+    (0..steps)
+        .filter_map(|k| {
+            let outputs = step(k as f64 * h, h);
+            ((k + 1) % every == 0).then_some(outputs)
+        })
+        .collect()
+}
+
+/// The largest difference of each output between `coarse` and `fine`, relative to the
+/// output's peak in `fine` (outputs that stay within 10⁻⁹ of zero skipped), with its name.
+fn worst_output_miss(coarse: &[Vec<f64>], fine: &[Vec<f64>]) -> (f64, String) {
+    let outputs = real_outputs();
+    let mut worst = (0.0, String::new());
+    for (i, &vr) in outputs.iter().enumerate() {
+        let peak = fine.iter().fold(0.0f64, |m, row| m.max(row[i].abs()));
+        if peak <= 1e-9 {
+            continue;
+        }
+        let miss = coarse
+            .iter()
+            .zip(fine)
+            .fold(0.0f64, |m, (c, f)| m.max((c[i] - f[i]).abs()))
+            / peak;
+        if miss > worst.0 {
+            worst = (miss, VARIABLES[vr as usize].name.to_string());
+        }
+    }
+    worst
+}
+
+#[test]
+fn fmi2_steps_of_1_and_10_ms_on_a_rigid_pan_follow_steps_of_10_us() {
+    let outputs = real_outputs();
+    let run = |h: f64, half: f64| {
+        let fmu = Fmu::new(false);
+        apply_fmi2(&fmu, &RIGID_PAN);
+        fmu.initialize();
+        sampled_outputs(h, |t, h| {
+            assert_eq!(
+                fmu.set_real("seat_acceleration", held_square(t, half)),
+                fmi2OK
+            );
+            assert_eq!(fmu.do_step(t, h), fmi2OK, "t = {t}: {:?}", fmu.errors());
+            fmu.get_reals(&outputs)
+        })
+    };
+    for (h, half) in [(1e-3, 5e-3), (1e-2, 1e-2)] {
+        let (miss, name) = worst_output_miss(&run(h, half), &run(1e-5, half));
+        assert!(miss < 1e-6, "h = {h}: {name} off by {miss:e} of its peak");
+    }
+}
+
+#[test]
+fn fmi3_steps_of_1_and_10_ms_on_a_rigid_pan_follow_steps_of_10_us() {
+    let outputs = real_outputs();
+    let run = |h: f64, half: f64| {
+        let fmu = Fmu3::new(false);
+        apply_fmi3(&fmu, &RIGID_PAN);
+        fmu.initialize();
+        sampled_outputs(h, |t, h| {
+            assert_eq!(
+                fmu.set(vr("seat_acceleration"), held_square(t, half)),
+                fmi3OK
+            );
+            let (status, _) = fmu.step(t, h);
+            assert_eq!(status, fmi3OK, "t = {t}: {:?}", fmu.errors());
+            fmu.get(&outputs)
+        })
+    };
+    for (h, half) in [(1e-3, 5e-3), (1e-2, 1e-2)] {
+        let (miss, name) = worst_output_miss(&run(h, half), &run(1e-5, half));
+        assert!(miss < 1e-6, "h = {h}: {name} off by {miss:e} of its peak");
+    }
+}

@@ -754,3 +754,96 @@ fn model_exchange_indicators_derivatives_and_event_update() {
         180.5e3 * 0.04 + 3.13e3 * 0.5 + 1e6 * (0.04 - PLACEHOLDER_BOTTOM_OUT)
     );
 }
+
+/// The seat acceleration (m/s²) of issue 22's reproducer: ±`g_amplitude` g in square halves of
+/// `half` s, held over each step, as a Co-Simulation master holds it.
+fn square_wave(t: f64, half: f64, g_amplitude: f64) -> f64 {
+    // The small offset keeps a step's start on its own half despite rounding of k·h.
+    let phase = ((t + 1e-9 * half) / half).floor() as i64;
+    let sign = if phase % 2 == 0 { 1.0 } else { -1.0 };
+    sign * g_amplitude * 9.80665
+}
+
+/// The pelvis displacements and `risk_max` of a run of the core simulation (what both FMUs'
+/// Co-Simulation steps call) at steps of `h`, sampled every `sample`.
+fn held_input_run(
+    law: ContactLaw,
+    h: f64,
+    half: f64,
+    g_amplitude: f64,
+    stop: f64,
+    sample: f64,
+) -> (Vec<Vec<f64>>, f64) {
+    let model = SpineModel::new(
+        Subject::paper(),
+        ModelOptions {
+            cushion: Some(Cushion::VAN_TOEN_MEAN),
+            contact: law,
+            gravity: 9.80665,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let mut sim = Simulation::new(model, Solver::Exact).unwrap();
+    let (steps, every) = ((stop / h).round() as usize, (sample / h).round() as usize);
+    let mut samples = Vec::new();
+    for k in 0..steps {
+        let a = square_wave(k as f64 * h, half, g_amplitude);
+        sim.advance_continuing_unbounded(h, a, a).unwrap();
+        if (k + 1) % every == 0 {
+            samples.push(sim.state().x.clone());
+        }
+    }
+    (samples, sim.state().risk_max)
+}
+
+/// Issue 22: with a rigid bottoming pan (k_bottom up to 10⁹ N/m, the pelvis then oscillates at
+/// 7.7·10³ rad/s, more than a cycle per millisecond) steps of 1 ms with the input held missed
+/// the excursions in and out of the bottomed regime between the steps' ends and returned an
+/// order-one wrong state under OK. Over the declared range of k_bottom, with bottoming out
+/// early and late, two amplitudes and separation on and off, steps of 1 ms and 10 ms give the
+/// trajectory of steps of 10 µs to 1e-6 of its peak, and the same risk_max.
+#[test]
+fn held_input_steps_of_every_length_agree_over_the_whole_bottoming_range() {
+    const STOP: f64 = 0.06;
+    let mut worst: (f64, String) = (0.0, String::new());
+    for separation in [true, false] {
+        for k_bottom in [1e6, 1e8, 1e9] {
+            for bottom_out in [1e-3, 0.01] {
+                for g_amplitude in [10.0, 20.0] {
+                    // The square's halves are whole multiples of each step.
+                    for (h, half) in [(1e-3, 5e-3), (1e-2, 1e-2)] {
+                        let law = ContactLaw {
+                            separation,
+                            bottoming: Some(Bottoming {
+                                bottom_out,
+                                stiffness: k_bottom,
+                            }),
+                        };
+                        let (coarse, coarse_risk) =
+                            held_input_run(law, h, half, g_amplitude, STOP, 1e-2);
+                        let (fine, fine_risk) =
+                            held_input_run(law, 1e-5, half, g_amplitude, STOP, 1e-2);
+                        let peak = fine.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                        let miss = coarse
+                            .iter()
+                            .flatten()
+                            .zip(fine.iter().flatten())
+                            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()))
+                            / peak;
+                        let risk_miss = (coarse_risk - fine_risk).abs() / fine_risk;
+                        let case = format!(
+                            "separation {separation}, k_bottom {k_bottom:e}, bottom_out \
+                             {bottom_out}, {g_amplitude} g, h {h}: displacements off by \
+                             {miss:.2e} of the peak, risk_max by {risk_miss:.2e}"
+                        );
+                        if miss.max(risk_miss) > worst.0 {
+                            worst = (miss.max(risk_miss), case);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(worst.0 < 1e-6, "{}", worst.1);
+}
