@@ -13,9 +13,19 @@
 //! with [`ContactLaw::bottoming`]. The force is a function of the state, and the state space
 //! splits into three regimes, each linear and time-invariant:
 //!
-//! - [`Regime::Airborne`]: no cushion force. The chain is free (K is singular: the rigid
-//!   translation is a zero-stiffness mode), but the Rayleigh αM term still acts between every
-//!   body and the seat frame, as in the rest of the model.
+//! - [`Regime::Airborne`]: no cushion force, and nothing else ties the occupant to the seat.
+//!   The chain is free (K is singular: the rigid translation is a zero-stiffness mode). The
+//!   Rayleigh term αM, which on the seat damps each body's velocity relative to the seat (a
+//!   dashpot from every body to the seat frame, as the paper's model has it), damps each body's
+//!   velocity relative to the occupant's centre of mass instead: αM(ẋ − 1·v̄), v̄ = Σmᵢẋᵢ/Σmᵢ
+//!   ([`free_damping_frame`]). That is the damping matrix α(M − m mᵀ/Σm) + βK, symmetric and
+//!   positive semi-definite, which damps every deformation and leaves the rigid translation
+//!   free, so that its forces sum to zero and the airborne occupant's momentum changes by its
+//!   weight and the seat's acceleration alone. Mass-proportional damping against a fixed frame
+//!   resists rigid-body motion with forces no physical damper supplies (Charney 2008, "Unintended
+//!   consequences of modeling damping in structures", J Struct Eng 134(4):581–592; Hall 2006,
+//!   "Problems encountered from the use (or misuse) of Rayleigh damping", Earthquake Eng Struct
+//!   Dyn 35:525–545); damping built from the relative velocities is the remedy both give.
 //! - [`Regime::Contact`]: the linear cushion of [`crate::model::Cushion`].
 //! - [`Regime::Bottomed`]: affine, the cushion plus k_bottom and the constant force
 //!   −k_bottom·bottom_out.
@@ -139,6 +149,25 @@ pub fn law_regime(cushion: Cushion, law: ContactLaw, delta: f64, rate: f64) -> R
     }
 }
 
+/// The velocity relative to the seat (m/s) of the frame the Rayleigh term αM damps against at
+/// (x, ẋ) of `model`, when that frame is not the seat: the occupant's centre of mass while
+/// airborne. `None` while the seat supports the occupant (on the rigid seat, on the linear
+/// cushion, on the contact cushion in contact or bottomed), where αM damps against the seat.
+pub fn free_damping_frame(model: &SpineModel, x: &[f64], v: &[f64]) -> Option<f64> {
+    let options = model.options();
+    let n = model.dof();
+    let cushion = options.cushion?;
+    let airborne = options.contact.separation
+        && law_regime(cushion, options.contact, -x[n - 1], -v[n - 1]) == Regime::Airborne;
+    airborne.then(|| centre_of_mass_velocity(model.masses(), v))
+}
+
+/// Σmᵢvᵢ / Σmᵢ over the bodies.
+pub fn centre_of_mass_velocity(masses: &[f64], v: &[f64]) -> f64 {
+    let momentum: f64 = masses.iter().zip(v).map(|(m, v)| m * v).sum();
+    momentum / masses.iter().sum::<f64>()
+}
+
 /// The regime of the cushion, each a linear time-invariant system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Regime {
@@ -238,6 +267,9 @@ struct RegimeSystem {
     on_v: Vec<[f64; 3]>,
     /// Constant acceleration of the pelvis (m/s²).
     pelvis_constant: f64,
+    /// α in the airborne regime, 0 in the others: every body's acceleration has α·v̄ added,
+    /// v̄ the centre of mass velocity (the αM term against the centre of mass, not the seat).
+    frame_damping: f64,
     cache: StepCache<Levels>,
 }
 
@@ -249,7 +281,8 @@ pub struct ContactIntegrator {
     law: ContactLaw,
     n: usize,
     sigma: f64,
-    alpha: f64,
+    /// mᵢ/Σm, the weights of the centre of mass velocity.
+    mass_fractions: Vec<f64>,
     cushion_stiffness: f64,
     cushion_damping: f64,
     /// One per regime, `None` where the law does not have it.
@@ -299,18 +332,6 @@ fn hermite_range(g0: f64, d0: f64, g1: f64, d1: f64, w: f64) -> (f64, f64) {
         consider(-qc / qb);
     }
     (lo, hi)
-}
-
-/// (e^z − 1)/z and (e^z − 1 − z)/z².
-fn phi_functions(z: f64) -> (f64, f64) {
-    if z.abs() < 1e-3 {
-        let phi1 = 1.0 + z / 2.0 + z * z / 6.0 + z * z * z / 24.0;
-        let phi2 = 0.5 + z / 6.0 + z * z / 24.0 + z * z * z / 120.0;
-        (phi1, phi2)
-    } else {
-        let e = z.exp_m1();
-        (e / z, (e - z) / (z * z))
-    }
 }
 
 /// Where a walk along a step stands.
@@ -394,14 +415,18 @@ impl ContactIntegrator {
             .map(|i| k_contact[(i, i)] / masses[i])
             .fold(0.0, f64::max);
         let sigma = 2f64.powi(max_rate.sqrt().log2().round() as i32);
+        let total: f64 = masses.iter().sum();
+        let mass_fractions: Vec<f64> = masses.iter().map(|m| m / total).collect();
         let mut systems: [Option<RegimeSystem>; 3] = [None, None, None];
         for regime in [Regime::Airborne, Regime::Contact, Regime::Bottomed] {
             let (mut k, mut c, mut constant) = (k_contact.clone(), c_contact.clone(), 0.0);
+            let mut frame_damping = 0.0;
             match regime {
                 Regime::Airborne if law.separation => {
                     let disc = subject.stiffnesses[n - 2];
                     k[(n - 1, n - 1)] = disc;
                     c[(n - 1, n - 1)] = subject.beta * disc + subject.alpha * masses[n - 1];
+                    frame_damping = subject.alpha;
                 }
                 Regime::Contact => {}
                 Regime::Bottomed if law.bottoming.is_some() => {
@@ -411,7 +436,14 @@ impl ContactIntegrator {
                 }
                 _ => continue,
             }
-            systems[regime.index()] = Some(Self::system(&k, &c, &masses, sigma, constant));
+            systems[regime.index()] = Some(Self::system(
+                &k,
+                &c,
+                &masses,
+                sigma,
+                constant,
+                (frame_damping, &mass_fractions),
+            ));
         }
         let norm = systems
             .iter()
@@ -436,7 +468,7 @@ impl ContactIntegrator {
             law,
             n,
             sigma,
-            alpha: subject.alpha,
+            mass_fractions,
             cushion_stiffness: cushion.stiffness,
             cushion_damping: cushion.damping,
             systems,
@@ -454,6 +486,7 @@ impl ContactIntegrator {
         masses: &[f64],
         sigma: f64,
         constant: f64,
+        (frame_damping, mass_fractions): (f64, &[f64]),
     ) -> RegimeSystem {
         let n = masses.len();
         let m = 2 * n + 3;
@@ -472,6 +505,9 @@ impl ContactIntegrator {
                     on_v[i][slot] = av;
                 }
             }
+            for (j, fraction) in mass_fractions.iter().enumerate() {
+                g[(n + i, n + j)] += frame_damping * fraction;
+            }
             g[(n + i, 2 * n)] = -1.0;
         }
         g[(2 * n, 2 * n + 1)] = 1.0;
@@ -481,6 +517,7 @@ impl ContactIntegrator {
             on_x,
             on_v,
             pelvis_constant: constant,
+            frame_damping,
             cache: StepCache::default(),
         }
     }
@@ -521,7 +558,7 @@ impl ContactIntegrator {
     }
 
     fn levels(&mut self, regime: Regime, h: f64) -> Result<Arc<Levels>, Error> {
-        let (n, alpha, sigma, norm) = (self.n, self.alpha, self.sigma, self.norm);
+        let (n, sigma, norm) = (self.n, self.sigma, self.norm);
         let system = self.systems[regime.index()]
             .as_mut()
             .ok_or_else(|| Error::InvalidState(format!("the law has no {regime:?} regime")))?;
@@ -532,7 +569,7 @@ impl ContactIntegrator {
                 // `h` is the shared step of its key: every regime gets the same depth.
                 let depth = Self::depth(norm, h)?;
                 let levels = Self::make_levels(generator, n, h, depth)?;
-                Self::check(regime, generator, &levels.maps[0], n, h, alpha, sigma)?;
+                Self::check(regime, generator, &levels.maps[0], n, h, sigma)?;
                 Ok(levels)
             })
             .cloned()
@@ -586,15 +623,14 @@ impl ContactIntegrator {
 
     /// The full-step map against exact solutions of its regime: for the contact and bottomed
     /// regimes the equilibrium under a held input and the particular solution of a ramp; for the
-    /// airborne one the rigid translation of the free chain, ξ̈ + αξ̇ = −u, from rest under a
-    /// held input and from a unit velocity under none.
+    /// airborne one the rigid translation of the free chain, undamped (ξ̈ = −u), from rest under
+    /// a held input and from a unit velocity under none.
     fn check(
         regime: Regime,
         generator: &DMatrix<f64>,
         map: &Map,
         n: usize,
         h: f64,
-        alpha: f64,
         sigma: f64,
     ) -> Result<(), Error> {
         let miss = |got: &DVector<f64>, expected: &DVector<f64>| {
@@ -610,13 +646,12 @@ impl ContactIntegrator {
         };
         let mut next = DVector::zeros(2 * n);
         let worst = if regime == Regime::Airborne {
-            let (phi1, phi2) = phi_functions(-alpha * h);
             let rigid =
                 |x: f64, v: f64| DVector::from_fn(2 * n, |i, _| if i < n { sigma * x } else { v });
             map.apply(&DVector::zeros(2 * n), 1.0, 1.0, &mut next);
-            let held = miss(&next, &rigid(-h * h * phi2, -h * phi1));
+            let held = miss(&next, &rigid(-0.5 * h * h, -h));
             map.apply(&rigid(0.0, 1.0), 0.0, 0.0, &mut next);
-            let coasting = miss(&next, &rigid(h * phi1, (-alpha * h).exp()));
+            let coasting = miss(&next, &rigid(h, 1.0));
             held.max(coasting)
         } else {
             let a = generator.view((0, 0), (2 * n, 2 * n)).into_owned();
@@ -745,8 +780,9 @@ impl ContactIntegrator {
                 "the law has no {regime:?} regime"
             )));
         };
+        let frame = system.frame_damping * self.centre_velocity(v);
         for (i, slot_out) in out.iter_mut().enumerate().take(n) {
-            let mut a = -u;
+            let mut a = frame - u;
             for (slot, j) in [(0, i.wrapping_sub(1)), (1, i), (2, i + 1)] {
                 if j < n {
                     a += system.on_x[i][slot] * (self.sigma * x[j]) + system.on_v[i][slot] * v[j];
@@ -762,12 +798,19 @@ impl ContactIntegrator {
     fn pelvis_acceleration(&self, system: &RegimeSystem, z: &[f64], u: f64) -> f64 {
         let n = self.n;
         let i = n - 1;
+        let frame = system.frame_damping * self.centre_velocity(&z[n..2 * n]);
         system.on_x[i][0] * z[i - 1]
             + system.on_x[i][1] * z[i]
             + system.on_v[i][0] * z[n + i - 1]
             + system.on_v[i][1] * z[n + i]
             - u
             + system.pelvis_constant
+            + frame
+    }
+
+    /// The centre of mass velocity of the velocities `v`.
+    fn centre_velocity(&self, v: &[f64]) -> f64 {
+        self.mass_fractions.iter().zip(v).map(|(f, v)| f * v).sum()
     }
 
     /// The regime an event at (x, ẋ) moves to from `current`, by event iteration: the regime
@@ -1060,9 +1103,10 @@ impl ContactIntegrator {
         for k in 1..=TAYLOR_TERMS {
             let d = &terms[k - 1];
             let mut out = DVector::zeros(2 * n);
+            let frame = system.frame_damping * self.centre_velocity(&d.as_slice()[n..]);
             for i in 0..n {
                 out[i] = self.sigma * d[n + i];
-                let mut a = 0.0;
+                let mut a = frame;
                 for (slot, j) in [(0, i.wrapping_sub(1)), (1, i), (2, i + 1)] {
                     if j < n {
                         a += system.on_x[i][slot] * d[j] + system.on_v[i][slot] * d[n + j];

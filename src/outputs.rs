@@ -413,10 +413,13 @@ impl OutputSlots<'_, f64> {
             )),
             _ => None,
         };
+        let n = model.dof();
+        let frame = contact::free_damping_frame(model, &position[..n], &velocity[..n]);
         let finite = chain_outputs(
             model.subject(),
             options.cushion,
             law_force,
+            frame,
             model.inverse_strengths(),
             position,
             velocity,
@@ -555,10 +558,14 @@ impl Outputs {
             let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
             position[..n].copy_from_slice(&dx[..n]);
             velocity[..n].copy_from_slice(&dv[..n]);
+            // Airborne, the αM term damps against the centre of mass, which moves with dv too.
+            let d_frame = contact::free_damping_frame(model, x, v)
+                .map(|_| contact::centre_of_mass_velocity(model.masses(), &dv[..n]));
             chain_outputs(
                 model.subject(),
                 Some(cushion),
                 Some(d_force),
+                d_frame,
                 model.inverse_strengths(),
                 &position,
                 &velocity,
@@ -626,6 +633,13 @@ impl Outputs {
             let law = contact::law_force(cushion, options.contact, delta, rate);
             let linear = cushion.stiffness * delta + cushion.damping * rate;
             acceleration[n - 1] += (law - linear) / model.masses()[n - 1];
+            // Airborne, αM damps against the centre of mass rather than the seat.
+            if let Some(frame) = contact::free_damping_frame(model, x, v) {
+                let alpha = model.subject().alpha;
+                acceleration[..n]
+                    .iter_mut()
+                    .for_each(|a| *a += alpha * frame);
+            }
         }
         let mut rates = Self::linear_part_at(model, x, v, v, &acceleration[..n], a_rate, dri[1]);
         rates.dri_max = if dri_of(dri[0]) >= dri_max && dri[1] > 0.0 {
@@ -710,6 +724,7 @@ fn chain_outputs<'a>(
     subject: &Subject,
     cushion: Option<Cushion>,
     law_force: Option<f64>,
+    frame: Option<f64>,
     inverse_strength: &[f64; DISC_COUNT],
     position: &[f64; BODY_COUNT],
     velocity: &[f64; BODY_COUNT],
@@ -721,6 +736,7 @@ fn chain_outputs<'a>(
         subject,
         cushion,
         law_force,
+        frame,
         inverse_strength,
         position,
         velocity,
@@ -744,13 +760,17 @@ fn chain_outputs<'a>(
 
 /// [`chain_outputs`] of one run or of several side by side: fixed lengths, so that every loop
 /// vectorises without branches. `law_force`, with a cushion, is the force of its contact law
-/// on the pelvis (separation or bottoming); `None` for the linear cushion.
+/// on the pelvis (separation or bottoming); `None` for the linear cushion. `frame` is the
+/// velocity the αM term damps against when that is not the seat's
+/// ([`contact::free_damping_frame`]: the airborne occupant's centre of mass); its forces then
+/// act within the occupant and none on the seat.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn chain_outputs_of<T: Real>(
     subject: &Subject,
     cushion: Option<Cushion>,
     law_force: Option<T>,
+    frame: Option<T>,
     inverse_strength: &[f64; DISC_COUNT],
     position: &[T; BODY_COUNT],
     velocity: &[T; BODY_COUNT],
@@ -774,7 +794,15 @@ pub(crate) fn chain_outputs_of<T: Real>(
     // and from above (the disc over it, none on the head): m ẍ = below − above − α m ẋ − m u,
     // the chain's K x + C ẋ in one pass.
     let masses = &subject.masses;
-    let damper = |i: usize| velocity[i] * (alpha * masses[i]);
+    let relative: [T; BODY_COUNT];
+    let damped = match frame {
+        None => velocity,
+        Some(f) => {
+            relative = std::array::from_fn(|i| velocity[i] - f);
+            &relative
+        }
+    };
+    let damper = |i: usize| damped[i] * (alpha * masses[i]);
     let weight = |i: usize| T::splat(masses[i] * g);
     let body_force = &mut *outputs.body_force;
     // The head: nothing above it (x − 0 is x, so no term is written for it).
@@ -796,7 +824,13 @@ pub(crate) fn chain_outputs_of<T: Real>(
     each_index!(T, BODY_COUNT, |i| {
         lanes[i % 4] = lanes[i % 4] + damper(i);
     });
-    let damper_reaction = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+    // Against the occupant's own centre of mass the dampers' forces sum to zero (to rounding)
+    // and none reaches the seat.
+    let damper_reaction = if frame.is_some() {
+        zero
+    } else {
+        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
+    };
     if cushion.is_none() {
         // The strapped pelvis moves with the seat: m a, whatever the forces on it.
         body_force[BODY_COUNT - 1] = a * subject.masses[BODY_COUNT - 1];

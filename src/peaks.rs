@@ -135,7 +135,7 @@ fn runs_side_by_side(
         let position: [f64; BODY_COUNT] = std::array::from_fn(|i| x[i].0[l]);
         let velocity: [f64; BODY_COUNT] = std::array::from_fn(|i| v[i].0[l]);
         let mut loads = LevelLoads::ZERO;
-        kernel.loads_into(&position, &velocity, u, None, &mut loads);
+        kernel.loads_into(&position, &velocity, u, None, None, &mut loads);
         loads
     };
     let mut risk = [RiskPeak {
@@ -250,7 +250,7 @@ fn runs_side_by_side(
                     from = kernel.shifted(&from, before, piece.start, true);
                 }
                 modes.advance(&mut alone, piece.h, piece.start, piece.end)?;
-                let to = kernel.loads(alone.x(), alone.v(), piece.end, None);
+                let to = kernel.loads(alone.x(), alone.v(), piece.end, None, None);
                 track_risk(
                     &mut risk[l],
                     piece.h,
@@ -349,7 +349,7 @@ fn lane_start_loads<'a>(
 ) -> &'a LevelLoads {
     let last = last.as_ref().map(|(bits, loads)| (*bits, loads));
     kernel.start_loads(last, u, true, scratch, || {
-        kernel.loads(&start.x, &start.v, u, None)
+        kernel.loads(&start.x, &start.v, u, None, None)
     })
 }
 
@@ -387,6 +387,7 @@ fn track_lanes(
     chain_outputs_of(
         subject,
         cushion,
+        None,
         None,
         inverse_strength,
         sample.x,

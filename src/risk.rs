@@ -61,18 +61,27 @@ impl LoadKernel {
     /// The loads at displacements `x` and velocities `v` relative to the seat (of every moving
     /// body: all of them, or all but the pelvis when it is strapped to the seat), under the
     /// excitation `u` (seat acceleration plus gravity), with `support` the force from below on
-    /// the pelvis (the cushion's; `None` for the rigid seat, whose pelvis moves with it).
+    /// the pelvis (the cushion's; `None` for the rigid seat, whose pelvis moves with it) and
+    /// `frame` the velocity the αM term damps against when not the seat's
+    /// ([`crate::contact::free_damping_frame`]).
     ///
     /// The values are the disc forces times the reciprocal strengths, in the order the outputs
     /// compute them, so that a level's risk output never exceeds the peak taken from them.
-    pub fn loads(&self, x: &[f64], v: &[f64], u: f64, support: Option<f64>) -> LevelLoads {
+    pub fn loads(
+        &self,
+        x: &[f64],
+        v: &[f64],
+        u: f64,
+        support: Option<f64>,
+        frame: Option<f64>,
+    ) -> LevelLoads {
         // Fixed-size copies (the pelvis at rest on the rigid seat): loops without bounds checks.
         let (mut position, mut velocity) = ([0.0; BODY_COUNT], [0.0; BODY_COUNT]);
         let moving = x.len().min(v.len()).min(BODY_COUNT);
         position[..moving].copy_from_slice(&x[..moving]);
         velocity[..moving].copy_from_slice(&v[..moving]);
         let mut loads = LevelLoads::ZERO;
-        self.loads_into(&position, &velocity, u, support, &mut loads);
+        self.loads_into(&position, &velocity, u, support, frame, &mut loads);
         loads
     }
 
@@ -123,9 +132,10 @@ impl LoadKernel {
         velocity: &[f64; BODY_COUNT],
         u: f64,
         support: Option<f64>,
+        frame: Option<f64>,
         loads: &mut LevelLoads,
     ) {
-        level_loads(self, position, velocity, u, support, loads);
+        level_loads(self, position, velocity, u, support, frame, loads);
     }
 }
 
@@ -138,10 +148,13 @@ fn level_loads(
     velocity: &[f64; BODY_COUNT],
     u: f64,
     support: Option<f64>,
+    frame: Option<f64>,
     loads: &mut LevelLoads,
 ) {
     const LAST: usize = BODY_COUNT - 1;
     let (alpha, beta) = (kernel.alpha, kernel.beta);
+    // Airborne, αM damps against the centre of mass: α·v̄ back on every body.
+    let u = u - frame.map_or(0.0, |f| alpha * f);
     let mut rate = [0.0; DISC_COUNT];
     let mut force = [0.0; DISC_COUNT];
     for j in 0..DISC_COUNT {

@@ -548,7 +548,8 @@ impl Simulation {
             Integrator::Modal { state: modal, .. } => {
                 let (x, v) = modal.bodies();
                 let below = support(model, x[n - 1], v[n - 1]);
-                kernel.loads_into(x, v, u_end, below, end_loads);
+                // The modes run the rigid seat and the linear cushion: the αM frame is the seat.
+                kernel.loads_into(x, v, u_end, below, None, end_loads);
             }
             integrator => {
                 let (x, v) = integrator.result(n);
@@ -661,7 +662,14 @@ pub(crate) fn loads_of(
     v: &[f64],
     u: f64,
 ) -> LevelLoads {
-    kernel.loads(x, v, u, support(model, x[x.len() - 1], v[v.len() - 1]))
+    let frame = contact::free_damping_frame(model, x, v);
+    kernel.loads(
+        x,
+        v,
+        u,
+        support(model, x[x.len() - 1], v[v.len() - 1]),
+        frame,
+    )
 }
 
 /// The cushion's force on the pelvis of `model` at its displacement `x` and velocity `v`

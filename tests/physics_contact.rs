@@ -92,7 +92,9 @@ impl Law {
     }
 }
 
-/// The physical system of each regime: M ẍ + C_r ẋ + K_r x = −M 1 u + f_r e_pelvis.
+/// The physical system of each regime: M ẍ + C_r ẋ + K_r x = −M 1 u + f_r e_pelvis. Airborne,
+/// nothing ties the occupant to the seat: the Rayleigh αM term damps the velocities relative to
+/// the centre of mass, C_0 = α(M − m mᵀ/Σm) + βK_0.
 struct Physical {
     n: usize,
     m: Vec<f64>,
@@ -109,6 +111,15 @@ impl Physical {
         let (mut k0, mut c0) = (k1.clone(), c1.clone());
         k0[(n - 1, n - 1)] -= law.k;
         c0[(n - 1, n - 1)] -= law.c;
+        if law.separation {
+            let (alpha, m) = (model.subject().alpha, model.masses());
+            let total: f64 = m.iter().sum();
+            for i in 0..n {
+                for j in 0..n {
+                    c0[(i, j)] -= alpha * m[i] * m[j] / total;
+                }
+            }
+        }
         let mut k2 = k1.clone();
         let (b, kb) = law.bottoming.unwrap_or((0.0, 0.0));
         k2[(n - 1, n - 1)] += kb;
@@ -437,9 +448,10 @@ fn full_law() -> ContactLaw {
 fn separation_and_landing_match_the_exponential_reference() {
     let model = model(Cushion::VAN_TOEN_MEAN);
     let a = pulse(&CATAPULT);
-    let ours = module_run(&model, separation(), &a, 1e-3, 0.01, 0.5);
-    let reference = exp_reference_run(&model, separation(), &a, 2.5e-4, 0.01, 0.5);
-    // It leaves the seat during the deceleration and lands again.
+    let ours = module_run(&model, separation(), &a, 1e-3, 0.01, 1.0);
+    let reference = exp_reference_run(&model, separation(), &a, 2.5e-4, 0.01, 1.0);
+    // It leaves the seat during the deceleration and, free of the seat, lands again half a
+    // second later.
     assert!(reference.switches.len() >= 2, "{:?}", reference.switches);
     assert!(
         reference.switches[0] > 0.1 && reference.switches[0] < 0.17,
@@ -514,7 +526,8 @@ fn rk4_converges_at_fourth_order_toward_the_exact_contact_step() {
     };
     let model = SpineModel::new(subject, options).unwrap();
     let a = pulse(&CATAPULT);
-    let stop = 0.45;
+    // Past the landing (about 0.65 s in), before the bounce that follows it.
+    let stop = 0.66;
     let exact = module_run(&model, separation(), &a, 1e-3, stop, stop);
     assert!(exact.switches.len() >= 2, "{:?}", exact.switches);
     let exact = exact.samples.last().unwrap().clone();
@@ -536,8 +549,10 @@ fn rk4_converges_at_fourth_order_toward_the_exact_contact_step() {
 
 #[test]
 fn the_cushion_impulse_equals_the_change_of_the_occupants_momentum() {
-    // Σ m ẍ = F − α Σ m ẋ − M u (relative coordinates; discs are internal, αM ties the bodies
-    // to the seat frame): over a window holding the landing, ∫F = Δp + α∫p + M∫u.
+    // Σ m ẍ = F − α Σ m ẋ − M u on the cushion (relative coordinates; discs are internal, αM
+    // ties the bodies to the seat frame), Σ m ẍ = −M u airborne (αM acts within the occupant,
+    // against its centre of mass): over a window holding the landing, ∫F = Δp + α∫p (over
+    // the time on the cushion) + M∫u.
     let model = model(Cushion::VAN_TOEN_MEAN);
     let alpha = model.subject().alpha;
     let masses = model.masses().to_vec();
@@ -546,39 +561,42 @@ fn the_cushion_impulse_equals_the_change_of_the_occupants_momentum() {
     let mut integrator = ContactIntegrator::new(&model, separation()).unwrap();
     let (mut x, mut v, mut regime) = integrator.initial_state().unwrap();
     let momentum = |v: &[f64]| masses.iter().zip(v).map(|(m, v)| m * v).sum::<f64>();
-    let h: f64 = 1e-6;
-    let (start, stop): (f64, f64) = (0.09, 0.5);
+    // The landing comes about 0.65 s in: to the window's start in steps of 0.1 ms, through
+    // the window in steps of 1 µs.
+    let (start, stop, coarse, h): (f64, f64, f64, f64) = (0.6, 0.7, 1e-4, 1e-6);
+    for k in 0..(start / coarse).round() as usize {
+        let (t0, t1) = (k as f64 * coarse, (k + 1) as f64 * coarse);
+        integrator
+            .advance(&mut x, &mut v, &mut regime, coarse, a(t0) + G, a(t1) + G)
+            .unwrap();
+    }
     let (mut impulse, mut damping, mut input) = (0.0, 0.0, 0.0);
-    let (mut p0, mut f_prev, mut p_prev) = (0.0, 0.0, 0.0);
+    let p0 = momentum(&v);
+    let (mut f_prev, mut p_prev) = (integrator.cushion_force(&x, &v, regime), p0);
     let mut landings = 0;
-    let steps = (stop / h).round() as usize;
-    for k in 0..steps {
+    for k in (start / h).round() as usize..(stop / h).round() as usize {
         let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
-        if k == (start / h).round() as usize {
-            p0 = momentum(&v);
-            p_prev = p0;
-            f_prev = integrator.cushion_force(&x, &v, regime);
-        }
         let before = regime;
         let report = integrator
             .advance(&mut x, &mut v, &mut regime, h, a(t0) + G, a(t1) + G)
             .unwrap();
-        if t0 >= start - 1e-12 {
-            let p = momentum(&v);
-            if before == Regime::Airborne && report.switches > 0 {
-                // The landing: the force jumps at the switch; 0 before it, and after it
-                // within a microsecond of its end value.
-                let s = report.switch_times[0];
-                impulse += report.cushion_force * (h - s);
-                landings += 1;
-            } else {
-                impulse += 0.5 * (f_prev + report.cushion_force) * h;
+        let p = momentum(&v);
+        if before == Regime::Airborne && report.switches > 0 {
+            // The landing: the force jumps at the switch; 0 before it, and after it within a
+            // microsecond of its end value; the αM term acts from the switch on.
+            let s = report.switch_times[0];
+            impulse += report.cushion_force * (h - s);
+            damping += p * (h - s);
+            landings += 1;
+        } else {
+            impulse += 0.5 * (f_prev + report.cushion_force) * h;
+            if before != Regime::Airborne {
+                damping += 0.5 * (p_prev + p) * h;
             }
-            damping += 0.5 * (p_prev + p) * h;
-            input += 0.5 * (a(t0) + a(t1) + 2.0 * G) * h;
-            f_prev = report.cushion_force;
-            p_prev = p;
         }
+        input += 0.5 * (a(t0) + a(t1) + 2.0 * G) * h;
+        f_prev = report.cushion_force;
+        p_prev = p;
     }
     assert!(landings >= 1);
     let change = momentum(&v) - p0;

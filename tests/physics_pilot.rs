@@ -70,7 +70,8 @@ fn run_to(sim: &mut Simulation, pulse: &Pulse, t: f64, h: f64) {
 
 /// The pelvis's momentum balance: the cushion's force on it equals its mass times its absolute
 /// acceleration (from a central difference of the velocity along the exact solution) plus the
-/// lowest disc's force (by hand, k (c + β ċ)), the Rayleigh damper's α m ẋ and its weight.
+/// lowest disc's force (by hand, k (c + β ċ)), the Rayleigh damper's α m ẋ (against the
+/// centre of mass when airborne) and its weight.
 fn check_pelvis_balance(model: &SpineModel, pulse: &Pulse, times: &[f64]) -> usize {
     let subject = model.subject().clone();
     let n = BODY_COUNT;
@@ -95,7 +96,15 @@ fn check_pelvis_balance(model: &SpineModel, pulse: &Pulse, times: &[f64]) -> usi
         let after = sim.state().v[n - 1];
         let relative_acceleration = (after - before) / (2.0 * eps);
         let disc = k * (x[n - 1] - x[n - 2] + beta * (v[n - 1] - v[n - 2]));
-        let expected = m * (relative_acceleration + a) + disc + alpha * m * v[n - 1] + m * G;
+        // The αM damper acts against the seat, or against the centre of mass when airborne.
+        let frame = if sim.state().regime == Regime::Airborne {
+            let masses = &subject.masses;
+            masses.iter().zip(&v).map(|(m, v)| m * v).sum::<f64>() / masses.iter().sum::<f64>()
+        } else {
+            0.0
+        };
+        let damper = alpha * m * (v[n - 1] - frame);
+        let expected = m * (relative_acceleration + a) + disc + damper + m * G;
         let force = outputs.get(Quantity::CushionForce);
         // The difference quotient is second order: (1 µs)² times the jerk's rate.
         let scale = disc.abs().max(force.abs()).max(m * G);
@@ -425,4 +434,54 @@ fn risk_max_under_a_held_input_is_the_peak_of_the_same_input_sampled_finely() {
             );
         }
     }
+}
+
+/// Issue 22: nothing connects an airborne occupant to the seat. A 15 g launch for 0.1 s, then
+/// the seat dropping away at 1.5 g below free fall: while the pelvis is off the cushion the
+/// seat feels no force (`seat_force` is the cushion's, 0; the Rayleigh αM term used to act as a
+/// dashpot from every body to the seat, up to 1.2 kN), and the occupant's momentum changes by
+/// its weight and the frame's acceleration alone, Σm·Δẋ = −M∫(a + g)dt.
+#[test]
+fn an_airborne_occupant_feels_nothing_from_the_seat() {
+    let model = model(Some(Cushion::VAN_TOEN_MEAN), full_law(), 1.0);
+    let total: f64 = model.masses().iter().sum();
+    let mut sim = Simulation::new(model, Solver::Exact).unwrap();
+    let seat = |t: f64| if t < 0.1 { 15.0 * G } else { -2.5 * G };
+    let h = 1e-3;
+    let momentum = |sim: &Simulation| {
+        let masses = sim.model().masses();
+        masses
+            .iter()
+            .zip(&sim.state().v)
+            .map(|(m, v)| m * v)
+            .sum::<f64>()
+    };
+    let (mut airborne_steps, mut worst_balance) = (0, 0.0f64);
+    let mut swing = (0.0f64, 0.0f64);
+    for k in 0..300 {
+        let a = seat(k as f64 * h);
+        let before = (sim.state().regime, momentum(&sim));
+        sim.advance(h, a, a).unwrap();
+        let outputs = sim.outputs(a);
+        if sim.state().regime == Regime::Airborne {
+            let (seat_force, cushion) = (
+                outputs.get(Quantity::SeatForce),
+                outputs.get(Quantity::CushionForce),
+            );
+            swing = (swing.0.min(seat_force), swing.1.max(seat_force));
+            assert_eq!(cushion, 0.0, "step {k}");
+            if before.0 == Regime::Airborne {
+                airborne_steps += 1;
+                let change = momentum(&sim) - before.1;
+                let expected = -total * (a + G) * h;
+                worst_balance = worst_balance.max((change - expected).abs() / expected.abs());
+            }
+        }
+    }
+    assert!(airborne_steps > 100, "airborne for {airborne_steps} steps");
+    assert_eq!(swing, (0.0, 0.0), "seat_force while airborne");
+    assert!(
+        worst_balance < 1e-9,
+        "momentum balance off by {worst_balance:e}"
+    );
 }

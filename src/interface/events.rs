@@ -96,7 +96,8 @@ pub(crate) fn regime_at(model: &SpineModel, x: &[f64], v: &[f64]) -> Regime {
 
 /// Turns the linear cushion's pelvis acceleration change `d_acceleration` (of
 /// [`SpineModel::acceleration`], for a state change (dx, dv)) into that of `regime`: the
-/// airborne pelvis feels no cushion, the bottomed one also k_bottom·(δ − bottom_out). With
+/// airborne pelvis feels no cushion and every airborne body's αM damping acts against the
+/// centre of mass, the bottomed pelvis also feels k_bottom·(δ − bottom_out). With
 /// `affine` the constant part (−k_bottom·bottom_out) is added too: the accelerations
 /// themselves rather than their change.
 pub(crate) fn correct_acceleration(
@@ -125,6 +126,10 @@ pub(crate) fn correct_acceleration(
             let c_cushion =
                 model.damping().diagonal[n - 1] - (subject.beta * disc + subject.alpha * mass);
             d_acceleration[n - 1] -= (k_cushion * delta + c_cushion * rate) / mass;
+            // Nothing ties the airborne occupant to the seat: αM damps against its centre of
+            // mass (`contact::free_damping_frame`), α·v̄ back on every body.
+            let frame = subject.alpha * contact::centre_of_mass_velocity(model.masses(), dv);
+            d_acceleration[..n].iter_mut().for_each(|a| *a += frame);
         }
         Regime::Bottomed => {
             if let Some(b) = options.contact.bottoming {
