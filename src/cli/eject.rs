@@ -6,7 +6,7 @@ use std::path::Path;
 
 use spine_ejection::dri::DRI_LIMIT;
 use spine_ejection::model::STANDARD_GRAVITY;
-use spine_ejection::subject::{BODY_NAMES, DISC_COUNT, DISC_NAMES};
+use spine_ejection::subject::{BODY_NAMES, DISC_COUNT, DISC_NAMES, PAPER_BODY_MASS};
 use spine_ejection::{History, Quantity};
 
 use super::scenario::Scenario;
@@ -245,13 +245,18 @@ pub fn report(scenario: &Scenario, history: &History) -> String {
             ms(b.t_max)
         ),
     ]);
+    // The seat force is that of the 26 modelled bodies, not of the whole person: say both
+    // masses, so that 47.25 kg is not read as the occupant's.
+    let occupant_mass = PAPER_BODY_MASS * scenario.model.options().length_scale.powi(3);
     summary.row([
         "peak seat force".to_string(),
         format!(
-            "{:.3} kN at {} ms (occupant {:.2} kg)",
+            "{:.3} kN at {} ms (on the modelled head, spine and pelvis: {:.2} kg of a {:.1} kg \
+             occupant)",
             seat.max / 1e3,
             ms(seat.t_max),
-            subject.total_mass()
+            subject.total_mass(),
+            occupant_mass
         ),
     ]);
     summary.row([

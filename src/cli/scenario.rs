@@ -250,12 +250,23 @@ fn build_model(args: &ModelArgs, description: &mut Vec<(String, String)>) -> Cli
     }
     let options = parameters.options();
     let cushion = if let Some(c) = options.cushion {
+        let contact = &options.contact;
         description.push((
             "cushion".into(),
             format!(
-                "k = {} N/m, c = {} N·s/m under the pelvis",
+                "k = {} N/m, c = {} N·s/m under the pelvis, {}{}",
                 fmt_g(c.stiffness),
-                fmt_g(c.damping)
+                fmt_g(c.damping),
+                if contact.separation {
+                    "pushes only (the occupant may leave it)"
+                } else {
+                    "linear (pulls as well as pushes)"
+                },
+                contact.bottoming.map_or(String::new(), |b| format!(
+                    ", bottoms out past {} m (+{} N/m)",
+                    fmt_g(b.bottom_out),
+                    fmt_g(b.stiffness)
+                ))
             ),
         ));
         Some(c)
