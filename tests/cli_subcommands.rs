@@ -221,7 +221,7 @@ fn plots_writes_well_formed_figures() {
     let dir = scratch("cli_subcommands", "figures");
     let _ = std::fs::remove_dir_all(&dir);
     let text = stdout_of(&["plots", dir.to_str().unwrap()]);
-    let expected: [(&str, &[&str]); 5] = [
+    let expected: [(&str, &[&str]); 6] = [
         (
             "fig1_critical_time.svg",
             &[
@@ -244,6 +244,10 @@ fn plots_writes_well_formed_figures() {
             &["lumbar", "thoracic", "cervical", "(kN)"],
         ),
         ("seat_pulse_dri.svg", &["DRI_max", "acceleration (g)"]),
+        (
+            "disc_force.svg",
+            &["lumbar", "thoracic", "cervical", "disc force"],
+        ),
     ];
     for (name, words) in expected {
         let path = dir.join(name);
@@ -278,6 +282,49 @@ fn plots_writes_well_formed_figures() {
 }
 
 #[test]
+fn disc_force_figure_shows_every_disc_and_fig6_is_not_read_as_spinal_load() {
+    let dir = scratch("cli_subcommands", "disc_force_figure");
+    let _ = std::fs::remove_dir_all(&dir);
+    let text = stdout_of(&["eject", "--plots", dir.to_str().unwrap()]);
+    assert!(text.contains("disc_force.svg"), "{text}");
+    let svg = std::fs::read_to_string(dir.join("disc_force.svg")).unwrap();
+    assert_well_formed(&svg, &dir.join("disc_force.svg"));
+    assert!(
+        svg.contains("Disc forces"),
+        "no title naming the disc forces"
+    );
+    // Every disc is a series, its legend giving its peak: the library's, on the same grid.
+    let history = spine_ejection::simulate(
+        SpineModel::paper(),
+        spine_ejection::Solver::Exact,
+        &spine_ejection::Pulse::ramp(2.0, 0.25).unwrap(),
+        0.5,
+        1e-4,
+    )
+    .unwrap();
+    for (j, disc) in DISC_NAMES.iter().enumerate() {
+        let peak = history
+            .outputs
+            .iter()
+            .map(|o| o.get(spine_ejection::Quantity::DiscForce(j)))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let entry = format!("\n{disc} ({:.3} kN)\n</text>", peak / 1e3);
+        assert!(
+            svg.contains(&entry),
+            "{entry:?} not in the disc-force figure"
+        );
+    }
+    // The paper's ramp loads L5-S1 most: 5.722 kN (README, MODEL.md).
+    assert!(svg.contains("\nL5_S1 (5.722 kN)\n</text>"));
+    // Fig. 6 says that its net forces are not the load the spine carries.
+    let fig6 = std::fs::read_to_string(dir.join("fig6_force.svg")).unwrap();
+    assert!(
+        fig6.contains("not the spinal load") && fig6.contains("disc_force.svg"),
+        "Fig. 6's title does not tell its net forces from the spinal load"
+    );
+}
+
+#[test]
 fn eject_plots_writes_the_run_figures() {
     let dir = scratch("cli_subcommands", "run_figures");
     let _ = std::fs::remove_dir_all(&dir);
@@ -285,6 +332,7 @@ fn eject_plots_writes_the_run_figures() {
     for name in [
         "fig5_compression.svg",
         "fig6_force.svg",
+        "disc_force.svg",
         "seat_pulse_dri.svg",
     ] {
         let path = dir.join(name);

@@ -46,7 +46,8 @@ pub enum Command {
     /// Print the built-in subject (the paper's Tables I and II) as TOML: a template for a
     /// `--subject` file.
     Subject(SubjectArgs),
-    /// Write all figures (paper Figs. 1, 2, 5, 6 and the seat pulse with DRI) as SVG into DIR.
+    /// Write all figures (paper Figs. 1, 2, 5, 6, the disc forces and the seat pulse with DRI) as
+    /// SVG into DIR.
     Plots(PlotsArgs),
     /// Run a design study (a grid or Monte Carlo sample of pulse, occupant and model factors,
     /// from a TOML spec) on all cores: one CSV row of peaks and injury measures per run, and a

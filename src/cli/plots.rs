@@ -5,7 +5,10 @@
 //!   Fig. 1);
 //! - `fig2_ramp_pulses.svg`: ramp pulses for several tail heights (paper Fig. 2);
 //! - `fig5_compression.svg`: disc compression histories, lumbar / thoracic / cervical (Fig. 5);
-//! - `fig6_force.svg`: net force histories of the bodies, by region (Fig. 6);
+//! - `fig6_force.svg`: net force m(ẍ + a) of each body, by region (Fig. 6): what accelerates
+//!   that body, not the load its spine carries;
+//! - `disc_force.svg`: the axial force in every disc, by region, with each disc's peak: the
+//!   load the spine carries, which Fig. 6 is not;
 //! - `seat_pulse_dri.svg`: the run's seat and head acceleration, and the DRI.
 
 use std::error::Error;
@@ -313,7 +316,7 @@ fn fig6(path: &Path, pulse: &str, history: &History) -> DrawResult<()> {
     let panels: Vec<Panel> = REGIONS
         .iter()
         .map(|&(region, first, last)| Panel {
-            title: format!("{region} bodies"),
+            title: format!("{region} bodies (the spine's load: disc_force.svg)"),
             x_label: "time (s)".into(),
             y_label: "net force m(ẍ + a) (kN)".into(),
             series: (first..=last)
@@ -329,7 +332,37 @@ fn fig6(path: &Path, pulse: &str, history: &History) -> DrawResult<()> {
         .collect();
     write_figure(
         path,
-        &format!("Fig. 6  Force acting on the vertebrae ({pulse})"),
+        &format!("Fig. 6  Net force on each body, not the spinal load ({pulse})"),
+        400,
+        &panels,
+    )
+}
+
+/// The disc forces (positive in compression), each disc's peak in its legend: the load the
+/// spine carries, which a seat engineer reads first and Fig. 6's net forces are not.
+fn disc_force(path: &Path, pulse: &str, history: &History) -> DrawResult<()> {
+    let panels: Vec<Panel> = REGIONS
+        .iter()
+        .map(|&(region, first, last)| Panel {
+            title: format!("{region} discs (peak force in the legend)"),
+            x_label: "time (s)".into(),
+            y_label: "disc force, compression + (kN)".into(),
+            series: (first..=last)
+                .enumerate()
+                .map(|(k, j)| {
+                    let force = |s: usize| history.outputs[s].get(Quantity::DiscForce(j)) / 1e3;
+                    let peak = (0..history.time.len())
+                        .map(force)
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    let points = decimated(&history.time, force);
+                    Series::new(format!("{} ({peak:.3} kN)", DISC_NAMES[j]), points, k)
+                })
+                .collect(),
+        })
+        .collect();
+    write_figure(
+        path,
+        &format!("Disc forces: the axial load each disc carries ({pulse})"),
         400,
         &panels,
     )
@@ -406,7 +439,8 @@ pub(super) fn draw(path: PathBuf, result: DrawResult<()>) -> CliResult<PathBuf> 
         .map_err(|e| CliError(format!("cannot write figure {}: {e}", path.display())))
 }
 
-/// The figures of one run (Figs. 5, 6 and the pulse with DRI); returns the files written.
+/// The figures of one run (Figs. 5, 6, the disc forces and the pulse with DRI); returns the
+/// files written.
 pub fn run_figures(dir: &Path, scenario: &Scenario, history: &History) -> CliResult<Vec<PathBuf>> {
     create_dir(dir)?;
     let label = &scenario.pulse_label;
@@ -415,6 +449,8 @@ pub fn run_figures(dir: &Path, scenario: &Scenario, history: &History) -> CliRes
     files.push(draw(p.clone(), fig5(&p, label, history))?);
     let p = dir.join("fig6_force.svg");
     files.push(draw(p.clone(), fig6(&p, label, history))?);
+    let p = dir.join("disc_force.svg");
+    files.push(draw(p.clone(), disc_force(&p, label, history))?);
     let p = dir.join("seat_pulse_dri.svg");
     files.push(draw(p.clone(), pulse_and_dri(&p, scenario, history))?);
     Ok(files)
