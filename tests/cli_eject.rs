@@ -89,6 +89,11 @@ fn default_eject_prints_every_level_with_the_library_peaks() {
         seat_line.contains(&format!("{seat:.3} kN")),
         "{seat_line} vs {seat}"
     );
+    // 47.25 kg (the paper's Table I) is the modelled part of a 77.7 kg person, said as such.
+    assert!(
+        seat_line.contains("modelled head, spine and pelvis: 47.25 kg of a 77.7 kg occupant"),
+        "{seat_line}"
+    );
     // The largest compression named in the summary is the library's.
     let largest = (0..DISC_NAMES.len())
         .max_by(|&a, &b| {
@@ -576,4 +581,110 @@ fn separation_and_bottoming_options_reach_the_model() {
     assert!(!refused.status.success());
     let message = String::from_utf8_lossy(&refused.stderr);
     assert!(message.contains("exact solver only"), "{message}");
+}
+
+#[test]
+fn seat_force_line_names_the_whole_occupant_it_is_part_of() {
+    // The Hybrid III 95th-percentile male is 101.3 kg; the modelled bodies scale by mass.
+    let text = stdout_of(&["eject", "--percentile", "95", "--step", "0.001"]);
+    let seat_line = text
+        .lines()
+        .find(|l| l.starts_with("peak seat force"))
+        .expect("a seat force line");
+    let modelled = 47.248 * 101.3 / 77.7;
+    assert!(
+        seat_line.contains(&format!("{modelled:.2} kg of a 101.3 kg occupant")),
+        "{seat_line}"
+    );
+}
+
+#[test]
+fn the_shipped_pulse_runs_filtered_as_the_readme_shows() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/sled.csv");
+    let args = |filter: &[&'static str]| {
+        let mut a = vec![
+            "eject",
+            "--pulse",
+            file.to_str().unwrap(),
+            "--pulse-unit",
+            "g",
+        ];
+        a.extend_from_slice(filter);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let run = |a: Vec<String>| stdout_of(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    let raw = run(args(&[]));
+    let filtered = run(args(&["--filter-cfc", "60"]));
+    // The file (its header says so) is a 15 g haversine with 0.65 g of vibration at 180 and
+    // 430 Hz: CFC 60 takes the peak back to within 0.1 g of 15 g, the raw one is above it.
+    let peak_g = |text: &str| {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("peak seat acceleration"))
+            .unwrap();
+        number(line.split_whitespace().nth(3).unwrap())
+    };
+    assert!(peak_g(&raw) > 15.3, "{raw}");
+    assert!((peak_g(&filtered) - 15.0).abs() < 0.1, "{filtered}");
+    assert!(filtered.contains("SAE J211 CFC 60"), "{filtered}");
+    // Its DRI is the library's on the same filtered pulse.
+    let pulse = Pulse::from_csv(&file, AccelerationUnit::StandardGravity)
+        .unwrap()
+        .filtered(spine_ejection::filter::ChannelFrequencyClass::from_number(60).unwrap())
+        .unwrap();
+    let history = simulate(SpineModel::paper(), Solver::Exact, &pulse, 0.6, 1e-4).unwrap();
+    let dri = peak(&history, Quantity::DriMax);
+    assert!(
+        (number(row(&filtered, "DRI_max")[1]) - dri).abs() <= 5e-3 + 1e-9,
+        "{dri} vs {filtered}"
+    );
+}
+
+#[test]
+fn the_cushion_line_says_how_the_cushion_acts() {
+    let linear = stdout_of(&["eject", "--cushion", "--step", "0.001"]);
+    let line = |text: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with("cushion "))
+            .unwrap()
+            .to_string()
+    };
+    assert!(
+        line(&linear).contains("linear (pulls as well as pushes)"),
+        "{linear}"
+    );
+    let seat = stdout_of(&["eject", "--separation", "--bottoming", "--step", "0.001"]);
+    let seat = line(&seat);
+    assert!(seat.contains("pushes only"), "{seat}");
+    // The declared defaults: bottoming out past 30 mm, stiffening by 1e6 N/m.
+    assert!(
+        seat.contains("bottoms out past 0.03 m (+1000000 N/m)"),
+        "{seat}"
+    );
+}
+
+/// `n` with thousands separators, as the documents print it.
+fn with_commas(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (k, c) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+#[test]
+fn the_documents_quote_the_real_sample_cap() {
+    let cap = with_commas(spine_ejection::study::runner::MAX_HISTORY_SAMPLES);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for file in ["README.md", "python/spine_ejection/__init__.py"] {
+        let text = std::fs::read_to_string(root.join(file)).unwrap();
+        assert!(
+            text.contains(&format!("{cap} samples")) || text.contains(&format!("most {cap} of")),
+            "{file} does not quote the cap of {cap} samples"
+        );
+    }
 }

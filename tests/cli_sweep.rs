@@ -306,3 +306,57 @@ fn the_grid_figure_has_units_the_limit_line_and_names_the_study() {
     let histogram = std::fs::read_to_string(plots.join("DRI_max_histogram.svg")).unwrap();
     assert!(histogram.contains("named_grid.toml"));
 }
+
+/// The repository's `examples/` folder, where the README's spec and pulse ship.
+fn example(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples")
+        .join(name)
+}
+
+#[test]
+fn the_shipped_study_runs_as_the_readme_shows() {
+    let spec = example("study.toml");
+    let out = scratch("cli_sweep", "shipped_study.csv");
+    let stdout = stdout_of(&[
+        "sweep",
+        spec.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    // The README's figures for this study: 5 × 3 × 2 × 3 × 2 runs.
+    assert!(stdout.contains("180 runs written to"), "{stdout}");
+    assert!(
+        stdout.contains("DRI_max            4.209 to 26.806"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("lumbar load        793.0 to 10500.0 N"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("24 of 180 runs"), "{stdout}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 180);
+    assert!(csv.lines().next().unwrap().contains("occupant.percentile"));
+}
+
+#[test]
+fn every_shipped_example_is_named_in_the_readme_by_path() {
+    let readme =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+            .unwrap();
+    let mut data_files = 0;
+    for entry in std::fs::read_dir(example("")).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        // The `.rs` files are cargo's examples (`cargo run --example`), not user data.
+        if name.ends_with(".rs") {
+            continue;
+        }
+        data_files += 1;
+        assert!(
+            readme.contains(&format!("examples/{name}")),
+            "README.md does not name examples/{name}"
+        );
+    }
+    assert!(data_files >= 2, "the study spec and the pulse ship");
+}

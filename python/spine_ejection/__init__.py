@@ -76,7 +76,7 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
     """Simulates one ejection driven by a sampled seat acceleration.
 
     Args:
-        times: sample times (s), increasing, at most 6,024,095 of them (the CLI's cap, 4 GB
+        times: sample times (s), increasing, at most 4,464,285 of them (the CLI's cap, 4 GB
             of outputs); the occupant is at rest at ``times[0]``. Two samples at one time are a jump of the
             input there, with an output row for each side.
         seat_acceleration: seat acceleration (m/s², positive up) at ``times``, linear between
