@@ -104,3 +104,45 @@ fn a_plain_cargo_test_builds_no_bindgen() {
         assert!(!names.contains(&crate_name), "{crate_name} in {names:?}");
     }
 }
+
+/// The target directory `cargo metadata` gives for `manifest`, run from the repository root as
+/// `pip install .` runs maturin, with CARGO_TARGET_DIR unset.
+fn target_directory(manifest: &str) -> String {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(&cargo)
+        .args([
+            "metadata",
+            "--no-deps",
+            "--format-version",
+            "1",
+            "--manifest-path",
+            manifest,
+        ])
+        .env_remove("CARGO_TARGET_DIR")
+        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")))
+        .output()
+        .unwrap_or_else(|e| panic!("cannot start `{cargo} metadata`: {e}"));
+    assert!(
+        output.status.success(),
+        "`cargo metadata --manifest-path {manifest}` failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = String::from_utf8(output.stdout).unwrap();
+    let key = "\"target_directory\":\"";
+    let start = text.find(key).expect("a target_directory") + key.len();
+    text[start..start + text[start..].find('"').unwrap()].to_owned()
+}
+
+#[test]
+fn pip_install_builds_the_python_extension_in_the_workspace_target_directory() {
+    // So that the dependencies the workspace has built are not compiled a second time.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert_eq!(
+        target_directory("python/Cargo.toml"),
+        root.join("target").to_str().unwrap()
+    );
+    assert_eq!(
+        target_directory("Cargo.toml"),
+        root.join("target").to_str().unwrap()
+    );
+}
