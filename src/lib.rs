@@ -1,10 +1,12 @@
 //! Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan & Shankar):
 //! head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat.
 //!
-//! The physics core knows nothing of FMI. [`interface`] is the model interface layer every
-//! front end maps: the FMI 2.0 and FMI 3.0 C APIs (`fmi2`, `fmi3`, exported from the same
-//! library), the command line and the Python package. The FMI front ends and their shared C
-//! boundary helpers are the only places with `unsafe`; the compiler enforces it.
+//! The physics core knows nothing of FMI. [`interface`] is the model interface layer the FMI
+//! 2.0 and FMI 3.0 C APIs (`fmi2`, `fmi3`, exported from the same library) map. The command
+//! line and the Python package do not go through it: they drive the core directly
+//! ([`Parameters`], [`Simulation`], [`simulate`], [`study`]), with the same parameter table and
+//! ranges. The FMI front ends and their shared C boundary helpers are the only places with
+//! `unsafe`; the compiler enforces it.
 //!
 //! Features: `fmi` (on by default) compiles the FMI front ends and their `#[no_mangle]` C
 //! functions; the FMU's shared library (the `spine-ejection-fmu` crate) is built with it alone,

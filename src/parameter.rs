@@ -90,6 +90,40 @@ pub enum Value {
 /// Position of the first fixed (non-family) parameter in the table.
 const FIXED: usize = DISC_COUNT + BODY_COUNT;
 
+/// The parameters after the two families, in table order: what [`Parameter::at`] reads and
+/// [`Parameter::COUNT`] counts. Not a match, so the compiler cannot name a variant missing here:
+/// a new parameter is added to this list by hand; the check below refuses a list out of
+/// [`Parameter::index`] order.
+const FIXED_ORDER: [Parameter; 15] = [
+    Parameter::Alpha,
+    Parameter::Beta,
+    Parameter::Solver,
+    Parameter::NewmarkStep,
+    Parameter::NewmarkGamma,
+    Parameter::NewmarkBeta,
+    Parameter::Cushion,
+    Parameter::CushionStiffness,
+    Parameter::CushionDamping,
+    Parameter::Gravity,
+    Parameter::OccupantMass,
+    Parameter::CushionSeparation,
+    Parameter::CushionBottoming,
+    Parameter::CushionBottomOut,
+    Parameter::CushionBottomStiffness,
+];
+
+// At compile time: entry k of FIXED_ORDER is the parameter that `index` places at FIXED + k.
+const _: () = {
+    let mut k = 0;
+    while k < FIXED_ORDER.len() {
+        match FIXED_ORDER[k].index() {
+            Some(i) if i == FIXED + k => {}
+            _ => panic!("FIXED_ORDER disagrees with Parameter::index"),
+        }
+        k += 1;
+    }
+};
+
 /// A ranged parameter or the input outside its range from [`crate::limits`]; the front end may
 /// name `parameter` in its own convention.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -105,7 +139,7 @@ pub struct OutOfRange {
 
 impl Parameter {
     /// Number of parameters in the table.
-    pub const COUNT: usize = FIXED + 15;
+    pub const COUNT: usize = FIXED + FIXED_ORDER.len();
 
     /// Table position of the first parameter added after the first interface: from here on the
     /// model descriptions declare the parameters after every other variable (and after FMI 3.0's
@@ -140,23 +174,6 @@ impl Parameter {
     /// The parameter at `index` in the table (the inverse of [`Parameter::index`], which a test
     /// checks); `None` past the end.
     pub const fn at(index: usize) -> Option<Parameter> {
-        const FIXED_ORDER: [Parameter; Parameter::COUNT - FIXED] = [
-            Parameter::Alpha,
-            Parameter::Beta,
-            Parameter::Solver,
-            Parameter::NewmarkStep,
-            Parameter::NewmarkGamma,
-            Parameter::NewmarkBeta,
-            Parameter::Cushion,
-            Parameter::CushionStiffness,
-            Parameter::CushionDamping,
-            Parameter::Gravity,
-            Parameter::OccupantMass,
-            Parameter::CushionSeparation,
-            Parameter::CushionBottoming,
-            Parameter::CushionBottomOut,
-            Parameter::CushionBottomStiffness,
-        ];
         if index < DISC_COUNT {
             Some(Parameter::Stiffness(index))
         } else if index < FIXED {
@@ -292,7 +309,9 @@ impl Parameter {
         })
     }
 
-    /// The unit, that of the declared type; empty when dimensionless.
+    /// The unit, that of the declared type; empty when dimensionless. It matches declared
+    /// type names, not parameters: a new declared type needs its arm here, which the compiler
+    /// does not ask for.
     pub fn unit(self) -> &'static str {
         match self.declared_type() {
             Some("Stiffness") => "N/m",
