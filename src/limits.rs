@@ -76,14 +76,17 @@ pub const BETA: Range = Range {
     max: 0.05,
 };
 
-/// Cushion (buttock tissue and seat pad) stiffness (N/m): Van Toen et al. 2012 measured
-/// 68–430 kN/m (mean 180.5 kN/m); foams and rigid pans widen it to 10³–10⁸.
+/// Cushion (buttock tissue and seat pad) stiffness (N/m): buttock tissue 68–430 kN/m, mean
+/// 180.5 kN/m, attributed to Van Toen et al. 2012 but second-hand: the mean is the spine-sim
+/// repository's, the abstract gives no buttock stiffness, and the spread is unverified
+/// (docs/VALIDATION.md, Sources). Foams and rigid pans widen it to 10³–10⁸.
 pub const CUSHION_STIFFNESS: Range = Range {
     min: 1.0e3,
     max: 1.0e8,
 };
 
-/// Cushion damping (N·s/m): Van Toen et al. 2012 measured 1.2–7.5 kN·s/m (mean 3.13).
+/// Cushion damping (N·s/m): 1.2–7.5 kN·s/m (mean 3.13) for buttock tissue, second-hand as
+/// the stiffness above (attributed to Van Toen et al. 2012).
 pub const CUSHION_DAMPING: Range = Range {
     min: 0.0,
     max: 1.0e5,
@@ -100,8 +103,8 @@ pub const CUSHION_BOTTOM_OUT: Range = Range {
 };
 
 /// Stiffness (N/m) added past `cushion.bottom_out`: from the softest cushion (10³) to a rigid
-/// pan (10⁹). The default, 10⁶ N/m, about five times the mean buttock stiffness of Van Toen et
-/// al. 2012 (180.5 kN/m), is an engineering choice: no published stiffness of bottomed-out
+/// pan (10⁹). The default, 10⁶ N/m, about five times the mean buttock stiffness (180.5 kN/m,
+/// second-hand, attributed to Van Toen et al. 2012), is an engineering choice: no published stiffness of bottomed-out
 /// tissue or foam was found.
 pub const CUSHION_K_BOTTOM: Range = Range {
     min: 1.0e3,

@@ -23,7 +23,8 @@ pub struct Cushion {
 }
 
 impl Cushion {
-    /// Van Toen et al. (2012), mean buttock-tissue stiffness and damping under vertical impact.
+    /// Mean buttock-tissue stiffness and damping under vertical impact attributed to Van Toen
+    /// et al. (2012), second-hand (the spine-sim repository; not in the paper's abstract).
     pub const VAN_TOEN_MEAN: Cushion = Cushion {
         stiffness: 180.5e3,
         damping: 3.13e3,
