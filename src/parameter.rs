@@ -269,6 +269,42 @@ impl Parameter {
         }
     }
 
+    /// The switch this parameter acts under, which a setting of it therefore turns on in the
+    /// CLI, studies and Python (the FMUs keep each parameter independent): `cushion` for every
+    /// cushion setting, `cushion.bottoming` for the two the bottoming uses; `None` otherwise.
+    /// The one place this rule is written: [`crate::parameters::Parameters::apply`] applies it.
+    pub const fn switch(self) -> Option<Parameter> {
+        match self {
+            Parameter::CushionStiffness
+            | Parameter::CushionDamping
+            | Parameter::CushionSeparation
+            | Parameter::CushionBottoming => Some(Parameter::Cushion),
+            Parameter::CushionBottomOut | Parameter::CushionBottomStiffness => {
+                Some(Parameter::CushionBottoming)
+            }
+            _ => None,
+        }
+    }
+
+    /// Every switch a setting of this parameter turns on: its [`Self::switch`], that switch's
+    /// own, and so on outwards (`cushion.k_bottom`: `cushion.bottoming`, then `cushion`).
+    pub fn implied_switches(self) -> impl Iterator<Item = Parameter> {
+        std::iter::successors(self.switch(), |s| s.switch())
+    }
+
+    /// Whether a setting of this parameter turns the cushion on.
+    pub fn implies_cushion(self) -> bool {
+        self.implied_switches().any(|s| s == Parameter::Cushion)
+    }
+
+    /// Whether the parameter is used only by the Newmark solver (`newmark.*`).
+    pub const fn needs_newmark(self) -> bool {
+        matches!(
+            self,
+            Parameter::NewmarkStep | Parameter::NewmarkGamma | Parameter::NewmarkBeta
+        )
+    }
+
     /// The declared type of the model descriptions, e.g. `Stiffness` or the enumeration
     /// `Solver`; `None` for a plain Real or Boolean. Exhaustive.
     pub const fn declared_type(self) -> Option<&'static str> {
@@ -337,5 +373,29 @@ mod tests {
         assert_eq!(Parameter::parse("seat_acceleration"), None);
         assert_eq!(Parameter::parse("T13.m"), None);
         assert_eq!(Parameter::parse("critical_time"), None);
+    }
+
+    #[test]
+    fn every_cushion_setting_and_nothing_else_implies_the_cushion() {
+        let implying: Vec<String> = Parameter::all()
+            .filter(|p| p.implies_cushion())
+            .map(Parameter::name)
+            .collect();
+        assert_eq!(
+            implying,
+            [
+                "cushion.k",
+                "cushion.c",
+                "cushion.separation",
+                "cushion.bottoming",
+                "cushion.bottom_out",
+                "cushion.k_bottom"
+            ]
+        );
+        let switches: Vec<Parameter> = Parameter::CushionBottomStiffness
+            .implied_switches()
+            .collect();
+        assert_eq!(switches, [Parameter::CushionBottoming, Parameter::Cushion]);
+        assert_eq!(Parameter::Cushion.switch(), None);
     }
 }

@@ -60,6 +60,88 @@ pub enum Slot<'a> {
     Boolean(&'a mut bool),
 }
 
+/// Why a list of settings ([`Parameters::apply`]) cannot hold, naming the settings at fault by
+/// their positions in the list, so that each front end names them in its own terms (a CLI
+/// option, a study factor, a Python keyword) through [`SettingError::message`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SettingError {
+    /// The setting's value is outside the parameter's range.
+    OutOfRange {
+        /// The setting at fault.
+        setting: usize,
+        /// The range check's error.
+        error: OutOfRange,
+    },
+    /// The setting's value is not of the parameter's type.
+    WrongType {
+        /// The setting at fault.
+        setting: usize,
+    },
+    /// Two settings give one parameter different values.
+    Disagree {
+        /// The earlier setting.
+        first: usize,
+        /// The later one.
+        second: usize,
+    },
+    /// A setting acts only under a switch ([`Parameter::implied_switches`]) that another
+    /// setting turns off: the first would do nothing.
+    SwitchedOff {
+        /// The setting that needs the switch.
+        setting: usize,
+        /// The switch it needs.
+        switch: Parameter,
+        /// The setting that turns the switch off.
+        off: usize,
+    },
+    /// A Newmark setting ([`Parameter::needs_newmark`]) with another solver.
+    NeedsNewmark {
+        /// The setting at fault.
+        setting: usize,
+    },
+}
+
+impl SettingError {
+    /// The message, with `label(i)` naming setting `i` (`--k-bottom 1e9`, `` `cushion.k` ``).
+    pub fn message(
+        &self,
+        settings: &[(Parameter, Value)],
+        label: impl Fn(usize) -> String,
+    ) -> String {
+        let name = |i: usize| settings[i].0.name();
+        match *self {
+            SettingError::OutOfRange { setting, error } => format!("{}: {error}", label(setting)),
+            SettingError::WrongType { setting } => {
+                format!("{}: not a value of {}", label(setting), name(setting))
+            }
+            SettingError::Disagree { first, second } => format!(
+                "{} and {} give {} different values",
+                label(first),
+                label(second),
+                name(first)
+            ),
+            SettingError::SwitchedOff {
+                setting,
+                switch,
+                off,
+            } => switched_off(&label(setting), switch, &label(off)),
+            SettingError::NeedsNewmark { setting } => format!(
+                "{}: {} is used only by the Newmark solver; it needs solver = newmark",
+                label(setting),
+                name(setting)
+            ),
+        }
+    }
+}
+
+/// The message of a setting `setting` that needs `switch`, which `off` turns off.
+pub fn switched_off(setting: &str, switch: Parameter, off: &str) -> String {
+    format!(
+        "{setting} acts only with {} = true, but {off} turns it off: drop one of them",
+        switch.name()
+    )
+}
+
 impl Default for Parameters {
     fn default() -> Self {
         Self::from_start_values()
@@ -174,6 +256,52 @@ impl Parameters {
             _ => return false,
         }
         true
+    }
+
+    /// Applies `settings` in order, each checked against its range and type, then turns on
+    /// every switch they imply ([`Parameter::implied_switches`]: a cushion setting turns the
+    /// cushion on, `cushion.bottom_out` and `cushion.k_bottom` the bottoming too). Refused, and
+    /// never a silent no-op: two settings of one parameter that disagree, a setting whose switch
+    /// another setting turns off, a Newmark setting without the Newmark solver. The rule of the
+    /// CLI, studies and Python; the FMUs keep each parameter independent, as FMI's setters are.
+    pub fn apply(&mut self, settings: &[(Parameter, Value)]) -> Result<(), SettingError> {
+        for (i, &(parameter, value)) in settings.iter().enumerate() {
+            if let Value::Real(x) = value {
+                parameter
+                    .check(x)
+                    .map_err(|error| SettingError::OutOfRange { setting: i, error })?;
+            }
+            if let Some(first) = settings[..i]
+                .iter()
+                .position(|&(p, v)| p == parameter && v != value)
+            {
+                return Err(SettingError::Disagree { first, second: i });
+            }
+            if !self.set(parameter, value) {
+                return Err(SettingError::WrongType { setting: i });
+            }
+        }
+        for (i, &(parameter, _)) in settings.iter().enumerate() {
+            for switch in parameter.implied_switches() {
+                if let Some(off) = settings
+                    .iter()
+                    .position(|&(p, v)| p == switch && v == Value::Boolean(false))
+                {
+                    return Err(SettingError::SwitchedOff {
+                        setting: i,
+                        switch,
+                        off,
+                    });
+                }
+                self.set(switch, Value::Boolean(true));
+            }
+        }
+        if self.solver != SOLVER_NEWMARK
+            && let Some(setting) = settings.iter().position(|(p, _)| p.needs_newmark())
+        {
+            return Err(SettingError::NeedsNewmark { setting });
+        }
+        Ok(())
     }
 
     /// The bits of every value, in table order, and of the fields beyond the table: equal keys,

@@ -571,6 +571,25 @@ fn separation_and_bottoming_options_reach_the_model() {
     let deepest = peak(&history, Quantity::CushionCompression);
     assert!(deepest > 0.02, "{deepest:?}");
     assert_csv_matches(&path, &history, true);
+    // The same cushion by `--set` alone: each cushion setting implies the cushion, and the
+    // bottoming's settings the bottoming, as the dedicated options do.
+    let by_name = scratch("cli_eject", "contact_by_name.csv");
+    stdout_of(&[
+        "eject",
+        "--set",
+        "cushion.separation=true",
+        "--set",
+        "cushion.bottom_out=0.02",
+        "--set",
+        "cushion.k_bottom=2e6",
+        "--set",
+        "cushion.k=60000",
+        "--set",
+        "gravity=9.81",
+        "--csv",
+        by_name.to_str().unwrap(),
+    ]);
+    assert_csv_matches(&by_name, &history, true);
     // Newmark refuses the contact law with a clear message.
     let refused = cli_support::run(&["eject", "--separation", "--solver", "newmark"]);
     assert!(!refused.status.success());

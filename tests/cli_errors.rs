@@ -200,3 +200,109 @@ fn a_history_too_large_for_memory_is_refused_not_aborted() {
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert_mentions(&stderr, &["4000000 output samples", "cannot allocate"]);
 }
+
+/// Every option that sets a parameter goes through the parameter's one range check, as
+/// `--set` does; the message names the option and the parameter.
+#[test]
+fn dedicated_options_are_checked_against_the_declared_ranges() {
+    for (option, value, parameter) in [
+        ("--k-bottom", "1.1e9", "cushion.k_bottom"),
+        ("--k-bottom", "999", "cushion.k_bottom"),
+        ("--bottom-out", "0.21", "cushion.bottom_out"),
+        ("--bottom-out", "0.0009", "cushion.bottom_out"),
+        ("--bottom-out", "1e-320", "cushion.bottom_out"),
+        ("--cushion-k", "1e12", "cushion.k"),
+        ("--cushion-c", "-1", "cushion.c"),
+        ("--gravity", "1e3", "gravity"),
+        ("--occupant-mass", "39", "occupant.mass"),
+    ] {
+        let stderr = fails(&["eject", "--step", "1e-3", option, value]);
+        assert_mentions(&stderr, &[option, parameter, "outside its range"]);
+        assert!(!stderr.contains("00000000000000000000"), "{stderr}");
+    }
+    let stderr = fails(&["eject", "--solver", "newmark", "--newmark-gamma", "7"]);
+    assert_mentions(
+        &stderr,
+        &["--newmark-gamma", "newmark.gamma", "outside its range"],
+    );
+}
+
+/// Two options that give one parameter different values, or a setting whose switch another
+/// option turns off, are refused naming both, as `--percentile 5 --occupant-mass 80` is.
+#[test]
+fn contradictory_options_are_refused_naming_both() {
+    for (args, named) in [
+        (
+            &["--occupant-mass", "90", "--set", "occupant.mass=80"][..],
+            &["--occupant-mass", "--set occupant.mass=80"][..],
+        ),
+        (
+            &["--percentile", "5", "--set", "occupant.mass=80"],
+            &["--percentile 5", "--set occupant.mass=80"],
+        ),
+        (
+            &["--separation", "--set", "cushion=false"],
+            &["--separation", "--set cushion=false", "cushion = true"],
+        ),
+        (
+            &["--bottoming", "--set", "cushion.bottoming=false"],
+            &["--bottoming", "--set cushion.bottoming=false"],
+        ),
+        (
+            &["--cushion", "--set", "cushion=false"],
+            &["--cushion", "--set cushion=false"],
+        ),
+        (
+            &["--cushion-k", "2e5", "--set", "cushion=false"],
+            &["--cushion-k", "--set cushion=false", "cushion = true"],
+        ),
+        (
+            &["--cushion-c", "2e3", "--set", "cushion.c=3e3"],
+            &["--cushion-c", "--set cushion.c=3e3"],
+        ),
+        (
+            &["--k-bottom", "1e7", "--set", "cushion.bottoming=false"],
+            &[
+                "--k-bottom",
+                "--set cushion.bottoming=false",
+                "cushion.bottoming = true",
+            ],
+        ),
+        (
+            &["--bottom-out", "0.02", "--set", "cushion=false"],
+            &["--bottom-out", "--set cushion=false", "cushion = true"],
+        ),
+        (
+            &["--gravity", "9.81", "--set", "gravity=0"],
+            &["--gravity", "--set gravity=0"],
+        ),
+        (
+            &["--solver", "newmark", "--set", "solver=exact"],
+            &["--solver newmark", "--set solver=exact"],
+        ),
+        (
+            &["--set", "cushion.k=1e5", "--set", "cushion.k=2e5"],
+            &["--set cushion.k=1e5", "--set cushion.k=2e5"],
+        ),
+        (
+            &["--set", "cushion.separation=true", "--set", "cushion=false"],
+            &["--set cushion.separation=true", "--set cushion=false"],
+        ),
+        (
+            &["--newmark-gamma", "0.6"],
+            &["--newmark-gamma", "--solver newmark"],
+        ),
+        (
+            &["--set", "newmark.beta=0.3"],
+            &["--set newmark.beta=0.3", "--solver newmark"],
+        ),
+    ] {
+        let mut all = vec!["eject", "--step", "1e-3"];
+        all.extend_from_slice(args);
+        let stderr = fails(&all);
+        assert_mentions(&stderr, named);
+    }
+    // `modes` takes the same model options, under the same rule.
+    let stderr = fails(&["modes", "--separation", "--set", "cushion=false"]);
+    assert_mentions(&stderr, &["--separation", "--set cushion=false"]);
+}

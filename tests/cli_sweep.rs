@@ -93,7 +93,7 @@ fn a_grid_gives_one_row_per_run_with_the_study_columns() {
 fn the_csv_does_not_depend_on_the_thread_count() {
     let spec = "runs = \"monte-carlo\"\nsamples = 40\nseed = 5\nstop_time = 0.4\n[factors]\n\
                 \"occupant.mass\" = { uniform = [50, 110] }\ncritical_time = { normal = [0.25, 0.03] }\n\
-                cushion = [true, false]\n\"cushion.k\" = { lognormal = [12.1, 0.3] }\n";
+                \"cushion.separation\" = [true, false]\n\"cushion.k\" = { lognormal = [12.1, 0.3] }\n";
     let (_, one) = sweep("mc1", spec, &["--threads", "1"]);
     let (_, two) = sweep("mc2", spec, &["--threads", "2"]);
     assert_eq!(one, two);

@@ -5,6 +5,7 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
+use spine_ejection::model::{Bottoming, ContactLaw};
 use spine_ejection::study::injury::{
     Injury, LUMBAR_LOAD_LIMIT, dri_at_half_risk, spinal_injury_probability,
 };
@@ -468,4 +469,89 @@ fn refusals_print_numbers_in_their_shortest_form() {
     );
     let long = spec("runs = \"grid\"\n[factors]\ncritical_time = [1e300]\n").unwrap_err();
     assert!(!long.contains("0000000000"), "{long}");
+}
+
+/// A factor that only a cushion uses turns the cushion on (`Parameter::implied_switches`): a
+/// grid over the bottoming's stiffness alone runs two different cushions, with their columns,
+/// and each row is the core's own simulation of that bottoming cushion.
+#[test]
+fn a_bottoming_factor_alone_runs_with_the_cushion() {
+    let study = Study::new(
+        spec(
+            "runs = \"grid\"\nstop_time = 0.4\nstep = 1e-3\n[factors]\n\
+             cushion.bottoming = [true]\ncushion.k_bottom = [1e6, 1e8]\n",
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let rows = run_all(&study);
+    let compression = column(&study, "cushion.compression.max");
+    let force = column(&study, "L5_S1.force.max");
+    assert_ne!(rows[0][force], rows[1][force]);
+    for (row, k_bottom) in rows.iter().zip([1e6, 1e8]) {
+        let model = SpineModel::new(
+            Subject::paper(),
+            ModelOptions {
+                cushion: Some(Cushion::VAN_TOEN_MEAN),
+                contact: ContactLaw {
+                    separation: false,
+                    bottoming: Some(Bottoming {
+                        bottom_out: 0.03,
+                        stiffness: k_bottom,
+                    }),
+                },
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let history = simulate(
+            model,
+            Solver::Exact,
+            &Pulse::ramp(2.0, 0.25).unwrap(),
+            0.4,
+            1e-3,
+        )
+        .unwrap();
+        let expected = history
+            .outputs
+            .iter()
+            .map(|o| o.get(Quantity::CushionCompression))
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(row[compression], expected, "k_bottom = {k_bottom:?}");
+    }
+    // The bottoming's settings alone imply it, and the cushion.
+    let implied = Study::new(
+        spec(
+            "runs = \"grid\"\nstop_time = 0.4\nstep = 1e-3\n[factors]\ncushion.k_bottom = [1e8]\n",
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        run_all(&implied)[0][column(&implied, "cushion.compression.max")],
+        rows[1][compression]
+    );
+}
+
+/// A cushion factor with a level that turns its switch off would do nothing in those runs:
+/// refused up front, naming both.
+#[test]
+fn a_cushion_factor_with_its_switch_off_is_refused_naming_both() {
+    refused(
+        "runs = \"grid\"\n[factors]\ncushion = [true, false]\n\"cushion.k_bottom\" = [1e6]\n",
+        &["`cushion.k_bottom`", "`cushion = false`"],
+    );
+    refused(
+        "runs = \"grid\"\n[factors]\ncushion = [false]\n\"cushion.separation\" = [true]\n",
+        &["`cushion.separation`", "`cushion = false`"],
+    );
+    refused(
+        "runs = \"grid\"\n[factors]\ncushion.bottoming = [false]\ncushion.bottom_out = [0.02]\n",
+        &["`cushion.bottom_out`", "`cushion.bottoming = false`"],
+    );
+    // One parameter by two TOML keys would be two settings of it.
+    refused(
+        "runs = \"grid\"\n[factors]\n\"cushion.k\" = [1e5]\ncushion.k = [2e5]\n",
+        &["`cushion.k`", "twice"],
+    );
 }

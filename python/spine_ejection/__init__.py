@@ -88,7 +88,10 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
         **parameters: FMU parameters by name (the list below), for example
             ``**{"L5_S1.k": 1.2e6}``, ``cushion=True``, ``solver="newmark"``; occupant scaling
             with ``**{"occupant.mass": 90}`` or ``**{"occupant.percentile": 5}``; ``subject``
-            (a subject file) with ``subject_mass``.
+            (a subject file) with ``subject_mass``. Any cushion setting (``cushion.k``,
+            ``cushion.separation``, ``cushion.k_bottom``, ...) turns the cushion on, and
+            ``cushion.bottom_out``/``cushion.k_bottom`` the bottoming too; with
+            ``cushion=False`` (or ``cushion.bottoming=False``) it is refused.
 
 {parameters}
 

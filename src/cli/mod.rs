@@ -150,14 +150,9 @@ pub struct ModelArgs {
     #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
     pub k_bottom: Option<f64>,
     /// Gravity along the spine (m/s²; 9.80665 for a pilot seated in 1 g): the run starts from
-    /// static equilibrium under it and the seat acceleration acts on top
-    #[arg(
-        long,
-        value_name = "M/S2",
-        default_value_t = 0.0,
-        allow_negative_numbers = true
-    )]
-    pub gravity: f64,
+    /// static equilibrium under it and the seat acceleration acts on top [default: 0]
+    #[arg(long, value_name = "M/S2", allow_negative_numbers = true)]
+    pub gravity: Option<f64>,
     /// Whole-body mass of the occupant (kg, 40 to 150): the subject (the paper's, a
     /// 50th-percentile male of 77.7 kg; a --subject file is taken as such a person) is scaled
     /// to it with the Hybrid III scaling, as the FMUs' occupant.mass does
@@ -173,8 +168,10 @@ pub struct ModelArgs {
     #[arg(long, value_name = "5|50|95", value_parser = ["5", "50", "95"])]
     pub percentile: Option<String>,
     /// Set any parameter of the FMU by its name, e.g. `--set L5_S1.k=1.2e6`, `--set
-    /// alpha=25`, `--set cushion=true`, `--set solver=newmark` (repeatable; applied after the
-    /// other options)
+    /// alpha=25`, `--set cushion=true`, `--set solver=newmark` (repeatable). A cushion setting
+    /// implies the cushion, `cushion.bottom_out` and `cushion.k_bottom` the bottoming too; an
+    /// option and a `--set` that disagree, or a setting whose switch another turns off, are
+    /// refused
     #[arg(long = "set", value_name = "NAME=VALUE", allow_negative_numbers = true)]
     pub set: Vec<String>,
 }
@@ -203,28 +200,18 @@ pub struct RunArgs {
         allow_negative_numbers = true
     )]
     pub step: f64,
-    /// Integrator
-    #[arg(long, value_enum, default_value_t = SolverKind::Exact)]
-    pub solver: SolverKind,
+    /// Integrator [default: exact]
+    #[arg(long, value_enum)]
+    pub solver: Option<SolverKind>,
     /// Largest internal Newmark step (s) [default: --step, at most 0.01]
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub newmark_step: Option<f64>,
-    /// Newmark γ
-    #[arg(
-        long,
-        value_name = "GAMMA",
-        default_value_t = 0.5,
-        allow_negative_numbers = true
-    )]
-    pub newmark_gamma: f64,
-    /// Newmark β (¼ with γ = ½ is average acceleration)
-    #[arg(
-        long,
-        value_name = "BETA",
-        default_value_t = 0.25,
-        allow_negative_numbers = true
-    )]
-    pub newmark_beta: f64,
+    /// Newmark γ [default: 0.5]
+    #[arg(long, value_name = "GAMMA", allow_negative_numbers = true)]
+    pub newmark_gamma: Option<f64>,
+    /// Newmark β (¼ with γ = ½ is average acceleration) [default: 0.25]
+    #[arg(long, value_name = "BETA", allow_negative_numbers = true)]
+    pub newmark_beta: Option<f64>,
 }
 
 /// A complete scenario: pulse, model and run.

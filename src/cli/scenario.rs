@@ -5,10 +5,11 @@ use spine_ejection::filter::ChannelFrequencyClass;
 use spine_ejection::model::STANDARD_GRAVITY;
 use spine_ejection::occupant;
 use spine_ejection::parameter::{SOLVER_EXACT, SOLVER_NEWMARK, Value};
+use spine_ejection::parameters::SettingError;
 use spine_ejection::pulse::AccelerationUnit;
 use spine_ejection::study::runner::{HISTORY_SAMPLE_BYTES, MAX_HISTORY_BYTES, MAX_HISTORY_SAMPLES};
 use spine_ejection::{
-    Cushion, History, Outputs, Parameter, Parameters, Pulse, Solver, SpineModel, Subject, simulate,
+    History, Outputs, Parameter, Parameters, Pulse, Solver, SpineModel, Subject, simulate,
 };
 
 use super::{
@@ -40,9 +41,9 @@ impl Scenario {
     pub fn from_args(args: &ScenarioArgs) -> CliResult<Scenario> {
         let mut description = Vec::new();
         let (pulse, raw_pulse, pulse_label) = build_pulse(&args.pulse, &mut description)?;
-        let model = build_model(&args.model, &mut description)?;
+        let (model, parameters) = build_model(&args.model, Some(&args.run), &mut description)?;
         let (solver, step, stop_time) =
-            build_run(&args.run, &args.model.set, &pulse, &mut description)?;
+            build_run(&args.run, &parameters, &pulse, &mut description)?;
         Ok(Scenario {
             model,
             solver,
@@ -70,7 +71,7 @@ impl Scenario {
         args: &ModelArgs,
         description: &mut Vec<(String, String)>,
     ) -> CliResult<SpineModel> {
-        build_model(args, description)
+        Ok(build_model(args, None, description)?.0)
     }
 
     pub fn has_cushion(&self) -> bool {
@@ -168,7 +169,12 @@ fn build_pulse(
     Ok((pulse, None, label))
 }
 
-fn build_model(args: &ModelArgs, description: &mut Vec<(String, String)>) -> CliResult<SpineModel> {
+/// The model, and the parameters it was built from (the run's too, with `run`).
+fn build_model(
+    args: &ModelArgs,
+    run: Option<&RunArgs>,
+    description: &mut Vec<(String, String)>,
+) -> CliResult<(SpineModel, Parameters)> {
     let subject = match &args.subject {
         Some(path) => {
             let subject = Subject::from_file(path)?;
@@ -196,39 +202,24 @@ fn build_model(args: &ModelArgs, description: &mut Vec<(String, String)>) -> Cli
             subject
         }
     };
-    let bottoming = args.bottoming || args.bottom_out.is_some() || args.k_bottom.is_some();
+    let (labels, settings) = settings(args, run)?;
     let start = Parameters::from_start_values();
     let mut parameters = Parameters {
         subject,
-        cushion: args.cushion
-            || args.cushion_k.is_some()
-            || args.cushion_c.is_some()
-            || args.separation
-            || bottoming,
-        cushion_separation: args.separation,
-        cushion_bottoming: bottoming,
-        cushion_bottom_out: args.bottom_out.unwrap_or(start.cushion_bottom_out),
-        cushion_k_bottom: args.k_bottom.unwrap_or(start.cushion_k_bottom),
-        cushion_stiffness: args.cushion_k.unwrap_or(Cushion::VAN_TOEN_MEAN.stiffness),
-        cushion_damping: args.cushion_c.unwrap_or(Cushion::VAN_TOEN_MEAN.damping),
-        gravity: args.gravity,
+        // By default one internal Newmark step per output step, within the largest it accepts.
+        newmark_step: run.map_or(start.newmark_step, |run| {
+            run.step.min(spine_ejection::limits::NEWMARK_STEP.max)
+        }),
         ..start
     };
-    if let Some(mass) = args.occupant_mass {
-        parameters.occupant_mass = mass;
-    }
-    if let Some(percentile) = &args.percentile {
-        let percentile: f64 = percentile
-            .parse()
-            .map_err(|_| CliError(format!("--percentile {percentile}: expected 5, 50 or 95")))?;
-        parameters.occupant_mass = occupant::percentile_body_mass(percentile)?;
-    }
-    apply_sets(&args.set, &mut parameters)?;
-    if let Some(x) = parameters.real(Parameter::OccupantMass) {
-        Parameter::OccupantMass
-            .check(x)
-            .map_err(|e| CliError(format!("--occupant-mass: {e} (kg)")))?;
-    }
+    parameters.apply(&settings).map_err(|e| {
+        CliError(match e {
+            SettingError::NeedsNewmark { setting } => {
+                format!("{} needs --solver newmark", labels[setting])
+            }
+            e => e.message(&settings, |i| labels[i].clone()),
+        })
+    })?;
     if parameters.occupant_mass != parameters.reference_body_mass {
         let lambda =
             occupant::length_scale(parameters.reference_body_mass, parameters.occupant_mass)?;
@@ -276,13 +267,91 @@ fn build_model(args: &ModelArgs, description: &mut Vec<(String, String)>) -> Cli
             ),
         ));
     }
-    Ok(parameters.model()?)
+    Ok((parameters.model()?, parameters))
 }
 
-/// Applies `--set NAME=VALUE` options through the parameter table: any parameter by its FMU
-/// name, a value of its type (a number, `true`/`false`, or a `Solver` item's name).
-fn apply_sets(sets: &[String], parameters: &mut Parameters) -> CliResult<()> {
-    for set in sets {
+/// Every parameter the options set, each with the option that set it for the messages: the
+/// dedicated options, then `--set NAME=VALUE` ones through the parameter table (any parameter
+/// by its FMU name, a value of its type: a number, `true`/`false`, or a `Solver` item's name).
+fn settings(
+    args: &ModelArgs,
+    run: Option<&RunArgs>,
+) -> CliResult<(Vec<String>, Vec<(Parameter, Value)>)> {
+    let mut labels = Vec::new();
+    let mut settings = Vec::new();
+    let mut add = |label: String, parameter: Parameter, value: Value| {
+        labels.push(label);
+        settings.push((parameter, value));
+    };
+    for (on, option, parameter) in [
+        (args.cushion, "--cushion", Parameter::Cushion),
+        (
+            args.separation,
+            "--separation",
+            Parameter::CushionSeparation,
+        ),
+        (args.bottoming, "--bottoming", Parameter::CushionBottoming),
+    ] {
+        if on {
+            add(option.into(), parameter, Value::Boolean(true));
+        }
+    }
+    let mut numbers = vec![
+        (args.cushion_k, "--cushion-k", Parameter::CushionStiffness),
+        (args.cushion_c, "--cushion-c", Parameter::CushionDamping),
+        (args.bottom_out, "--bottom-out", Parameter::CushionBottomOut),
+        (
+            args.k_bottom,
+            "--k-bottom",
+            Parameter::CushionBottomStiffness,
+        ),
+        (args.gravity, "--gravity", Parameter::Gravity),
+        (
+            args.occupant_mass,
+            "--occupant-mass",
+            Parameter::OccupantMass,
+        ),
+    ];
+    if let Some(percentile) = &args.percentile {
+        let mass = percentile
+            .parse()
+            .ok()
+            .and_then(|p| occupant::percentile_body_mass(p).ok())
+            .ok_or_else(|| CliError(format!("--percentile {percentile}: expected 5, 50 or 95")))?;
+        add(
+            format!("--percentile {percentile}"),
+            Parameter::OccupantMass,
+            Value::Real(mass),
+        );
+    }
+    if let Some(run) = run {
+        if let Some(solver) = run.solver {
+            let (name, item) = match solver {
+                SolverKind::Exact => ("exact", SOLVER_EXACT),
+                SolverKind::Newmark => ("newmark", SOLVER_NEWMARK),
+            };
+            add(
+                format!("--solver {name}"),
+                Parameter::Solver,
+                Value::Integer(item),
+            );
+        }
+        numbers.extend([
+            (run.newmark_step, "--newmark-step", Parameter::NewmarkStep),
+            (
+                run.newmark_gamma,
+                "--newmark-gamma",
+                Parameter::NewmarkGamma,
+            ),
+            (run.newmark_beta, "--newmark-beta", Parameter::NewmarkBeta),
+        ]);
+    }
+    for (value, option, parameter) in numbers {
+        if let Some(x) = value {
+            add(format!("{option} {x:?}"), parameter, Value::Real(x));
+        }
+    }
+    for set in &args.set {
         let (name, text) = set
             .split_once('=')
             .ok_or_else(|| CliError(format!("--set {set}: expected NAME=VALUE")))?;
@@ -308,19 +377,14 @@ fn apply_sets(sets: &[String], parameters: &mut Parameters) -> CliResult<()> {
             },
         }
         .ok_or_else(|| CliError(format!("--set {set}: `{text}` is not a value of {name}")))?;
-        parameters.set(parameter, value);
-        if let Some(x) = parameters.real(parameter) {
-            parameter
-                .check(x)
-                .map_err(|e| CliError(format!("--set {set}: {e}")))?;
-        }
+        add(format!("--set {set}"), parameter, value);
     }
-    Ok(())
+    Ok((labels, settings))
 }
 
 fn build_run(
     args: &RunArgs,
-    sets: &[String],
+    parameters: &Parameters,
     pulse: &Pulse,
     description: &mut Vec<(String, String)>,
 ) -> CliResult<(Solver, f64, f64)> {
@@ -371,23 +435,6 @@ fn build_run(
             gigabytes(samples * HISTORY_SAMPLE_BYTES as f64)
         )));
     }
-    if args.solver == SolverKind::Exact && args.newmark_step.is_some() {
-        return Err(CliError("--newmark-step needs --solver newmark".into()));
-    }
-    let mut parameters = Parameters {
-        solver: match args.solver {
-            SolverKind::Exact => SOLVER_EXACT,
-            SolverKind::Newmark => SOLVER_NEWMARK,
-        },
-        // By default one internal step per output step, within the largest Newmark accepts.
-        newmark_step: args
-            .newmark_step
-            .unwrap_or(step.min(spine_ejection::limits::NEWMARK_STEP.max)),
-        newmark_gamma: args.newmark_gamma,
-        newmark_beta: args.newmark_beta,
-        ..Parameters::from_start_values()
-    };
-    apply_sets(sets, &mut parameters)?;
     let solver = parameters.solver()?;
     match solver {
         Solver::Newmark {

@@ -146,12 +146,13 @@ impl Study {
             .iter()
             .map(|p| Pulse::from_csv(p, AccelerationUnit::MetresPerSecondSquared))
             .collect::<Result<Vec<_>, _>>()?;
+        // Some run has a cushion: `cushion` has a level true, or a factor implies it.
         let with_cushion = spec.factors.iter().any(|f| match f.key {
             Key::Parameter(Parameter::Cushion) => match &f.levels {
                 super::spec::Levels::List(l) => l.contains(&Level::Bool(true)),
                 _ => false,
             },
-            Key::Parameter(Parameter::CushionStiffness | Parameter::CushionDamping) => true,
+            Key::Parameter(p) => p.implies_cushion(),
             _ => false,
         });
         let quantities = Quantity::all(with_cushion);
@@ -354,6 +355,8 @@ impl Study {
                 ..start
             },
         };
+        let mut names = Vec::new();
+        let mut settings = Vec::new();
         for (f, level) in self.spec.factors.iter().zip(levels) {
             if let Key::Parameter(p) = f.key {
                 let value = match *level {
@@ -361,15 +364,14 @@ impl Study {
                     Level::Bool(b) => parameter::Value::Boolean(b),
                     Level::File(_) => continue,
                 };
-                parameters.set(p, value);
+                names.push(&f.name);
+                settings.push((p, value));
             }
         }
-        // A cushion factor implies the cushion, unless `cushion` itself is a factor.
-        let explicit_cushion =
-            value(Key::Parameter(Parameter::Cushion)).map(|l| *l == Level::Bool(true));
-        let cushion_factor = number(Key::Parameter(Parameter::CushionStiffness)).is_some()
-            || number(Key::Parameter(Parameter::CushionDamping)).is_some();
-        parameters.cushion = explicit_cushion.unwrap_or(cushion_factor);
+        // The factors' settings turn on the switches they imply (a cushion factor the cushion).
+        parameters.apply(&settings).map_err(|e| {
+            Error::InvalidParameter(e.message(&settings, |i| format!("`{}`", names[i])))
+        })?;
         // A percentile is the Hybrid III mass it stands for; the model is built from the
         // subject scaled to the occupant, which must stay within the ranges.
         if let Some(p) = number(Key::OccupantPercentile) {

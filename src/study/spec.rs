@@ -14,6 +14,7 @@ use toml::{Table, Value};
 use crate::Error;
 use crate::limits::Range;
 use crate::parameter::{self, Parameter};
+use crate::parameters;
 
 use super::occupant::{OCCUPANT_MASS, PERCENTILES};
 
@@ -625,6 +626,12 @@ impl Spec {
                 .find(|f| f.key == k)
                 .map(|f| f.name.as_str())
         };
+        // `"cushion.k"` and `cushion = { k = ... }` are two TOML keys but one factor.
+        for (i, f) in self.factors.iter().enumerate() {
+            if self.factors[..i].iter().any(|g| g.key == f.key) {
+                return Err(refuse(&f.name, "is given twice"));
+            }
+        }
         let conflicts = [
             (Key::CriticalTime, Key::TailDistance),
             (Key::CriticalTime, Key::Speed),
@@ -675,17 +682,25 @@ impl Spec {
                 }
             }
         }
-        for k in [
-            Parameter::NewmarkStep,
-            Parameter::NewmarkGamma,
-            Parameter::NewmarkBeta,
-        ]
-        .map(Key::Parameter)
-        {
-            if let Some(n) = name(k)
-                && self.solver != SolverChoice::Newmark
-            {
-                return Err(refuse(n, "needs solver = \"newmark\""));
+        for f in &self.factors {
+            let Key::Parameter(p) = f.key else { continue };
+            if p.needs_newmark() && self.solver != SolverChoice::Newmark {
+                return Err(refuse(&f.name, "needs solver = \"newmark\""));
+            }
+            // A setting turns its switches on (`Parameters::apply`); a level that turns one off
+            // would leave the setting doing nothing in those runs.
+            for switch in p.implied_switches() {
+                let off = self.factors.iter().find(|g| {
+                    g.key == Key::Parameter(switch)
+                        && matches!(&g.levels, Levels::List(l) if l.contains(&Level::Bool(false)))
+                });
+                if let Some(off) = off {
+                    return Err(Error::InvalidParameter(parameters::switched_off(
+                        &format!("`{}`", f.name),
+                        switch,
+                        &format!("`{} = false`", off.name),
+                    )));
+                }
             }
         }
         if self.subject.is_some()

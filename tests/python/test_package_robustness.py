@@ -113,6 +113,33 @@ def test_other_refusals_name_key_and_value(parameters, key, value):
     assert key in str(e.value) and value in str(e.value), str(e.value)
 
 
+# --- which settings turn the cushion on --------------------------------------------------------
+
+@pytest.mark.parametrize("parameters, setting, switch", [
+    ({"cushion": False, "cushion.bottoming": True}, "`cushion.bottoming`", "`cushion = false`"),
+    ({"cushion": False, "cushion.separation": True}, "`cushion.separation`", "`cushion = false`"),
+    ({"cushion": False, "cushion.k": 2e5}, "`cushion.k`", "`cushion = false`"),
+    ({"cushion.bottoming": False, "cushion.k_bottom": 1e8}, "`cushion.k_bottom`",
+     "`cushion.bottoming = false`"),
+])
+def test_a_cushion_setting_with_its_switch_off_is_refused_naming_both(parameters, setting, switch):
+    with pytest.raises(ValueError) as e:
+        spine_ejection.simulate([0.0, 1e-3], [0.0, 1.0], **parameters)
+    assert setting in str(e.value) and switch in str(e.value), str(e.value)
+
+
+def test_a_bottoming_setting_alone_implies_the_bottoming_and_the_cushion():
+    t = np.arange(0, 0.3, 1e-4)
+    a = np.where(t < 0.25, 6 * 2.0 / 0.25**3 * t, 0.0)
+    soft = spine_ejection.simulate(t, a, **{"cushion.k_bottom": 1e6})
+    stiff = spine_ejection.simulate(t, a, **{"cushion.k_bottom": 1e8})
+    explicit = spine_ejection.simulate(t, a, cushion=True, **{"cushion.bottoming": True,
+                                                               "cushion.k_bottom": 1e8})
+    assert "cushion.compression" in stiff
+    assert np.array_equal(stiff["cushion.compression"], explicit["cushion.compression"])
+    assert soft["cushion.compression"].max() > stiff["cushion.compression"].max()
+
+
 # --- Ctrl-C ----------------------------------------------------------------------------------
 
 LONG_SWEEP = """
