@@ -270,13 +270,13 @@ fn build_model(
     Ok((parameters.model()?, parameters))
 }
 
+/// A parameter and the value an option gives it.
+type Setting = (Parameter, Value);
+
 /// Every parameter the options set, each with the option that set it for the messages: the
 /// dedicated options, then `--set NAME=VALUE` ones through the parameter table (any parameter
 /// by its FMU name, a value of its type: a number, `true`/`false`, or a `Solver` item's name).
-fn settings(
-    args: &ModelArgs,
-    run: Option<&RunArgs>,
-) -> CliResult<(Vec<String>, Vec<(Parameter, Value)>)> {
+fn settings(args: &ModelArgs, run: Option<&RunArgs>) -> CliResult<(Vec<String>, Vec<Setting>)> {
     let mut labels = Vec::new();
     let mut settings = Vec::new();
     let mut add = |label: String, parameter: Parameter, value: Value| {
