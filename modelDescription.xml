@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SpineEjection"
-  guid="{4879e518-6041-4502-6148-4e375f364b8a}"
+  guid="{9a4d72a9-6b95-6b26-a31b-0fc5d5d7f242}"
   description="Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan and Shankar): head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat acceleration"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -1254,8 +1254,8 @@
       <Real/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="risk_level" valueReference="284" description="Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max; -1 while no level has been in compression" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="risk_level" valueReference="284" description="Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max, as a floating-point whole number; -1 while no level has been in compression" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 285 -->
     <ScalarVariable name="DRI_injury_probability" valueReference="285" description="Probability of spinal injury at DRI_max, the log-normal risk curve through 5 % at DRI = 18 that the studies use" causality="output" variability="continuous" initial="calculated">

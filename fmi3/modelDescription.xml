@@ -7,7 +7,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="SpineEjection"
-  instantiationToken="{4879e518-6041-4502-6148-4e375f364b8a}"
+  instantiationToken="{9a4d72a9-6b95-6b26-a31b-0fc5d5d7f242}"
   description="Lumped-mass model of the human spine under aircraft seat ejection (Unnikrishnan and Shankar): head, 24 vertebrae and pelvis joined by 25 axial spring-damper discs, driven by the seat acceleration"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -381,7 +381,7 @@
     <Float64 name="L4_L5.risk" valueReference="281" description="Fracture risk of the level between L4 and L5: the compressive disc force over the compressive strength of the weaker adjacent vertebral body (scaled with the occupant as an area), 0 in tension; 1 where the force reaches that strength" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="L5_S1.risk" valueReference="282" description="Fracture risk of the level between L5 and S1 (pelvis): the compressive disc force over the compressive strength of the weaker adjacent vertebral body (scaled with the occupant as an area), 0 in tension; 1 where the force reaches that strength" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="risk_max" valueReference="283" description="Running maximum of the levels' fracture risks over the levels and time. Co-Simulation: located inside every step, as DRI_max. Model Exchange: over the accepted integrator steps' end points" causality="output" variability="continuous" initial="calculated"/>
-    <Int32 name="risk_level" valueReference="284" description="Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max; -1 while no level has been in compression" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="risk_level" valueReference="284" description="Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max, as a floating-point whole number; -1 while no level has been in compression" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="DRI_injury_probability" valueReference="285" description="Probability of spinal injury at DRI_max, the log-normal risk curve through 5 % at DRI = 18 that the studies use" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="cushion.indicator_contact" valueReference="286" description="Event indicator of the cushion with cushion.separation: its compression (m), zero where the pelvis lands or leaves it; 1 when separation is off" causality="local" variability="continuous" initial="calculated" declaredType="Compression"/>
     <Float64 name="cushion.indicator_force" valueReference="287" description="Event indicator of the cushion with cushion.separation: its force before the clamp at zero, k*delta + c*rate [+ k_bottom*max(0, delta - bottom_out)] (N), zero where it stops pushing; 1 when separation is off" causality="local" variability="continuous" initial="calculated" declaredType="Force"/>

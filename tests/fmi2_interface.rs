@@ -78,12 +78,9 @@ fn every_core_output_is_an_xml_output_and_vice_versa() {
             let q = Quantity::parse(&v.name).unwrap();
             let unit = v.unit.clone().unwrap_or_else(|| "1".into());
             assert_eq!(unit, q.unit(), "unit of {}", v.name);
-            let tag = if q == Quantity::RiskLevel {
-                "Integer"
-            } else {
-                "Real"
-            };
-            assert_eq!(v.type_tag, tag, "{}", v.name);
+            // Every output is a Real, risk_level (a level's index) too: masters such as
+            // cofmupy 1.0.0 read each output with fmi2GetReal.
+            assert_eq!(v.type_tag, "Real", "{}", v.name);
         }
         let inputs: Vec<&str> = vars
             .iter()

@@ -162,7 +162,7 @@ fn enumerations_are_int64_and_other_types_are_refused() {
     let mut int32 = 0i32;
     let s = unsafe { fmi3GetInt32(fmu.instance, &solver, 1, &mut int32, 1) };
     assert_eq!(s, fmi3Error);
-    // fmi3GetInt32 reads the Integer outputs (risk_level), not enumerations.
+    // The FMU has no Int32 variable: enumerations are read as Int64.
     assert!(
         fmu.errors().iter().any(|e| e.contains("solver")),
         "{:?}",

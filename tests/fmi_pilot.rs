@@ -13,7 +13,7 @@ use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::{
     fmi3Discard, fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3Error,
     fmi3Float64, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStates,
-    fmi3GetEventIndicators, fmi3GetInt32, fmi3GetNumberOfEventIndicators, fmi3OK, fmi3Reset,
+    fmi3GetEventIndicators, fmi3GetNumberOfEventIndicators, fmi3OK, fmi3Reset,
     fmi3SetBoolean, fmi3SetContinuousStates, fmi3Status, fmi3UpdateDiscreteStates,
     fmi3ValueReference,
 };
@@ -50,39 +50,51 @@ const SETTINGS: [(&str, Value); 5] = [
 fn added_outputs() -> Vec<String> {
     let mut names = vec!["cushion.force".to_string()];
     names.extend(DISC_NAMES.iter().map(|d| format!("{d}.risk")));
-    names.extend(["risk_max".into(), "DRI_injury_probability".into()]);
+    names.extend([
+        "risk_max".into(),
+        "risk_level".into(),
+        "DRI_injury_probability".into(),
+    ]);
     names
 }
 
 /// The core's run: the parameters of [`SETTINGS`], the input held over each step as the FMU
-/// holds it without an input derivative.
-fn core_run() -> Vec<(Vec<f64>, i32)> {
+/// holds it without an input derivative; each row every output, in [`outputs`]' order.
+fn core_run() -> Vec<Vec<f64>> {
     let mut parameters = Parameters::from_start_values();
     for (name, value) in SETTINGS {
         assert!(parameters.set(Parameter::parse(name).unwrap(), value));
     }
     let mut sim = parameters.simulation().unwrap();
+    let quantities: Vec<_> = outputs()
+        .iter()
+        .map(|&r| spine_ejection::Quantity::parse(name(r)).unwrap())
+        .collect();
     let mut rows = Vec::new();
     for k in 0..STEPS {
         let a = pulse(k as f64 * STEP);
         sim.advance_continuing_unbounded(STEP, a, a).unwrap();
-        let outputs = sim.outputs(a);
-        let names = VARIABLES
-            .iter()
-            .filter(|v| v.causality == spine_ejection::fmi2::interface::Causality::Output)
-            .filter(|v| v.kind == spine_ejection::fmi2::interface::Kind::Real)
-            .map(|v| spine_ejection::Quantity::parse(&v.name).unwrap());
-        let level = outputs.get(spine_ejection::Quantity::RiskLevel) as i32;
-        rows.push((names.map(|q| outputs.get(q)).collect(), level));
+        let values = sim.outputs(a);
+        rows.push(quantities.iter().map(|&q| values.get(q)).collect());
     }
     rows
 }
 
-fn real_outputs() -> Vec<fmi2ValueReference> {
+/// The name of the variable of value reference `vr` (after FMI 3.0's `time`, `vr` is not its
+/// index in [`VARIABLES`]).
+fn name(vr: fmi2ValueReference) -> &'static str {
+    &spine_ejection::fmi2::interface::lookup(vr)
+        .unwrap()
+        .variable
+        .name
+}
+
+/// Every output of the FMU, read as a Real as co-simulation masters such as cofmupy 1.0.0 read
+/// all of them (with fmi2GetReal / fmi3GetFloat64): `risk_level` included.
+fn outputs() -> Vec<fmi2ValueReference> {
     VARIABLES
         .iter()
         .filter(|v| v.causality == spine_ejection::fmi2::interface::Causality::Output)
-        .filter(|v| v.kind == spine_ejection::fmi2::interface::Kind::Real)
         .map(|v| v.value_reference)
         .collect()
 }
@@ -99,18 +111,6 @@ fn apply_fmi2(fmu: &Fmu, settings: &[(&str, Value)]) {
     }
 }
 
-fn get_integer(fmu: &Fmu, name: &str) -> i32 {
-    let vr = vr(name);
-    let mut value = -7;
-    assert_eq!(
-        unsafe { fmi2GetInteger(fmu.c, &vr, 1, &mut value) },
-        fmi2OK,
-        "{:?}",
-        fmu.errors()
-    );
-    value
-}
-
 #[test]
 fn the_new_variables_exist_with_their_types_in_both_descriptions() {
     for name in added_outputs() {
@@ -125,11 +125,14 @@ fn the_new_variables_exist_with_their_types_in_both_descriptions() {
             spine_ejection::fmi2::interface::Causality::Output
         );
     }
+    // risk_level, a level's index, is a Real: importers read every output as one. It changes
+    // whenever risk_max does, in Model Exchange at accepted integrator steps, which are not
+    // events, so it is not `discrete` (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4: a
+    // discrete variable changes only at events); `continuous` puts no restriction on it.
     let level = by_name("risk_level").unwrap();
-    assert_eq!(level.kind, spine_ejection::fmi2::interface::Kind::Integer);
     assert_eq!(
         level.variability,
-        spine_ejection::fmi2::interface::Variability::Discrete
+        spine_ejection::fmi2::interface::Variability::Continuous
     );
     for (name, boolean) in [
         ("cushion.separation", true),
@@ -149,7 +152,7 @@ fn the_new_variables_exist_with_their_types_in_both_descriptions() {
             spine_ejection::fmi2::interface::Causality::Parameter
         );
     }
-    // The written descriptions declare them with the FMI types: Integer / Int32 for the level.
+    // The written descriptions declare the level as Real / Float64.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let fmi2 = std::fs::read_to_string(root.join("modelDescription.xml")).unwrap();
     let fmi3 = std::fs::read_to_string(root.join("fmi3/modelDescription.xml")).unwrap();
@@ -160,13 +163,20 @@ fn the_new_variables_exist_with_their_types_in_both_descriptions() {
         .expect("risk_level in the FMI 2.0 description");
     let declaration = &fmi2[at..at + fmi2[at..].find("</ScalarVariable>").unwrap()];
     assert!(
-        declaration.contains("variability=\"discrete\""),
+        declaration.contains("variability=\"continuous\""),
         "{declaration}"
     );
-    assert!(declaration.contains("<Integer/>"), "{declaration}");
-    assert!(fmi3.contains(&format!(
-        "<Int32 name=\"risk_level\" valueReference=\"{level_vr}\""
-    )));
+    assert!(declaration.contains("<Real"), "{declaration}");
+    let fmi3_level = format!("<Float64 name=\"risk_level\" valueReference=\"{level_vr}\"");
+    let at = fmi3
+        .find(&fmi3_level)
+        .expect("risk_level, a Float64, in the FMI 3.0 description");
+    let declaration = &fmi3[at..at + fmi3[at..].find("/>").unwrap()];
+    assert!(
+        declaration.contains("variability=\"continuous\""),
+        "{declaration}"
+    );
+    assert!(!fmi2.contains("<Integer/>") && !fmi3.contains("<Int32 "));
     assert!(fmi2.contains("numberOfEventIndicators=\"3\""));
     assert_eq!(fmi3.matches("<EventIndicator ").count(), 3);
 }
@@ -179,7 +189,7 @@ fn fmi2_co_simulation_with_contact_equals_the_core() {
     let fmu = Fmu::new(false);
     apply_fmi2(&fmu, &SETTINGS);
     fmu.initialize();
-    let outputs = real_outputs();
+    let outputs = outputs();
     let force = outputs
         .iter()
         .position(|&r| r == vr("cushion.force"))
@@ -189,7 +199,7 @@ fn fmi2_co_simulation_with_contact_equals_the_core() {
         .position(|&r| r == vr("cushion.compression"))
         .unwrap();
     let (mut airborne, mut bottomed) = (false, false);
-    for (k, (expected, level)) in reference.iter().enumerate() {
+    for (k, expected) in reference.iter().enumerate() {
         let a = pulse(k as f64 * STEP);
         assert_eq!(fmu.set_real("seat_acceleration", a), fmi2OK);
         assert_eq!(
@@ -204,16 +214,20 @@ fn fmi2_co_simulation_with_contact_equals_the_core() {
                 g.to_bits(),
                 e.to_bits(),
                 "step {k}: {} is {g:?}, the core has {e:?}",
-                VARIABLES[outputs[i] as usize].name
+                name(outputs[i])
             );
         }
-        assert_eq!(get_integer(&fmu, "risk_level"), *level, "step {k}");
         airborne |= got[force] == 0.0;
         bottomed |= got[compression] > 0.03;
     }
     assert!(airborne, "the pelvis never left the cushion");
     assert!(bottomed, "the cushion never bottomed out");
-    assert!(reference.last().unwrap().1 >= 0);
+    let level = outputs.iter().position(|&r| r == vr("risk_level")).unwrap();
+    let last_level = reference.last().unwrap()[level];
+    assert!(
+        (0.0..DISC_NAMES.len() as f64).contains(&last_level) && last_level.fract() == 0.0,
+        "risk_level {last_level} is not a level's index"
+    );
 }
 
 /// Sets each of `settings` through FMI 3.0, each expected to be accepted.
@@ -229,15 +243,15 @@ fn apply_fmi3(fmu: &Fmu3, settings: &[(&str, Value)]) {
     }
 }
 
-/// The same through FMI 3.0, `risk_level` read as Int32.
+/// The same through FMI 3.0, every output (`risk_level` included) read as Float64.
 #[test]
 fn fmi3_co_simulation_with_contact_equals_the_core() {
     let reference = core_run();
     let fmu = Fmu3::new(false);
     apply_fmi3(&fmu, &SETTINGS);
     fmu.initialize();
-    let outputs = real_outputs();
-    for (k, (expected, level)) in reference.iter().enumerate() {
+    let outputs = outputs();
+    for (k, expected) in reference.iter().enumerate() {
         let a = pulse(k as f64 * STEP);
         assert_eq!(fmu.set(vr("seat_acceleration"), a), fmi3OK);
         let (status, _) = fmu.step(k as f64 * STEP, STEP);
@@ -246,11 +260,6 @@ fn fmi3_co_simulation_with_contact_equals_the_core() {
         for (g, e) in got.iter().zip(expected) {
             assert_eq!(g.to_bits(), e.to_bits(), "step {k}");
         }
-        let vr_level = vr("risk_level");
-        let mut value = -7i32;
-        let s = unsafe { fmi3GetInt32(fmu.instance, &vr_level, 1, &mut value, 1) };
-        assert_eq!(s, fmi3OK, "{:?}", fmu.errors());
-        assert_eq!(value, *level, "step {k}");
     }
     let _: fmi3Float64 = 0.0;
     let _ = fmi3DoStep;
@@ -263,7 +272,7 @@ fn fmi2_fmu_states_carry_the_contact_regime() {
     let fmu = Fmu::new(false);
     apply_fmi2(&fmu, &SETTINGS);
     fmu.initialize();
-    let outputs = real_outputs();
+    let outputs = outputs();
     let force = outputs
         .iter()
         .position(|&r| r == vr("cushion.force"))
@@ -513,7 +522,6 @@ fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
 
     let fmu = kicked();
     let before = fmu.get_reals(&all);
-    let level_before = get_integer(&fmu, "risk_level");
     let state = fmu.get_state();
     fmu.clear_messages();
     assert_eq!(fmu.do_step(KICK, LONG), fmi2Discard, "{:?}", fmu.messages());
@@ -532,17 +540,16 @@ fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
     ] {
         assert!(reason.text.contains(needle), "{needle:?} in {reason:?}");
     }
-    // Nothing moved: every Real (states, outputs, DRI_max, risk_max) and the level.
+    // Nothing moved: every Real (states, outputs, DRI_max, risk_max, risk_level).
     let after = fmu.get_reals(&all);
     for ((b, a), &r) in before.iter().zip(&after).zip(&all) {
         assert_eq!(
             a.to_bits(),
             b.to_bits(),
             "{} {a:?} after the discarded step, {b:?} before",
-            VARIABLES[r as usize].name
+            name(r)
         );
     }
-    assert_eq!(get_integer(&fmu, "risk_level"), level_before);
 
     // Section 4.2.3's status functions after the Discard.
     let mut last = f64::NAN;
@@ -576,7 +583,7 @@ fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
                 x.to_bits(),
                 y.to_bits(),
                 "step {k}: {} is {x:?}, the run that never discarded has {y:?}",
-                VARIABLES[v as usize].name
+                name(v)
             );
         }
     }
@@ -660,7 +667,7 @@ fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
             a.to_bits(),
             b.to_bits(),
             "{} {a:?} after the discarded step, {b:?} before",
-            VARIABLES[r as usize].name
+            name(r)
         );
     }
     // Still in Step Mode: the same interval in shorter steps, straight away.
@@ -672,7 +679,7 @@ fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
                 x.to_bits(),
                 y.to_bits(),
                 "step {k}: {} is {x:?}, the run that never discarded has {y:?}",
-                VARIABLES[v as usize].name
+                name(v)
             );
         }
     }
@@ -784,7 +791,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
             if let Some(i) = values.iter().position(|v| !v.is_finite()) {
                 panic!(
                     "{label}, step {k}: {} is {:?}",
-                    VARIABLES[all[i] as usize].name, values[i]
+                    name(all[i]), values[i]
                 );
             }
         }
@@ -876,7 +883,7 @@ fn fmi3_new_parameters_at_and_past_the_ends_of_their_ranges() {
             if let Some(i) = values.iter().position(|v| !v.is_finite()) {
                 panic!(
                     "{label}, step {k}: {} is {:?}",
-                    VARIABLES[all[i] as usize].name, values[i]
+                    name(all[i]), values[i]
                 );
             }
         }

@@ -17,13 +17,14 @@
 #             leak checker
 #   python    the Python package built into a virtual environment (target/venv, or SPINE_VENV),
 #             a check that its extension module exports no fmi2*/fmi3* symbol, and pytest
-#             (FMPy, Ecos and fmu-manipulation-toolbox against the FMUs; the package against
-#             the CLI, on a two-worker Dask cluster too)
+#             (FMPy, Ecos, cofmupy and fmu-manipulation-toolbox against the FMUs; the package
+#             against the CLI, on a two-worker Dask cluster too)
 #
 # Each step installs what it needs when it is missing, and nothing else: Debian packages with
 # `apt-get install --no-upgrade` (as root; libclang-dev for bindgen, used by fmu-tests' `fmi`
-# importer; valgrind; libtbb12 for Ecos), Python packages (tests/python/requirements.txt) into
-# the virtual environment only, never the system's site-packages. Whatever ran, the run ends
+# importer; valgrind; libtbb12 for Ecos), Python packages (tests/python/requirements.txt, and
+# requirements-cofmupy.txt in a second one) into virtual environments only, never the system's
+# site-packages. Whatever ran, the run ends
 # by checking that no tracked file changed (`git status --porcelain` is empty). It stops at the
 # first failure and never reads standard input.
 set -euo pipefail
@@ -96,6 +97,21 @@ need_venv() {
     "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r tests/python/requirements.txt
 }
 
+# cofmupy in a virtual environment of its own (target/venv-cofmupy, or SPINE_COFMUPY_VENV): it
+# pins an fmpy older than requirements.txt's. Its interpreter is exported as SPINE_COFMUPY_PYTHON
+# for tests/python/test_cofmupy.py.
+need_cofmupy_venv() {
+    local venv="${SPINE_COFMUPY_VENV:-$PWD/target/venv-cofmupy}"
+    if [ ! -x "$venv/bin/python" ]; then
+        say "creating the virtual environment $venv"
+        python3 -m venv "$venv"
+    fi
+    say "installing what is missing of tests/python/requirements-cofmupy.txt into $venv"
+    "$venv/bin/python" -m pip install -q --disable-pip-version-check \
+        -r tests/python/requirements-cofmupy.txt
+    export SPINE_COFMUPY_PYTHON="$venv/bin/python"
+}
+
 # The FMUs: SPINE_FMU and SPINE_FMU3 when both are set, else packaged now.
 need_fmus() {
     if [ -n "${SPINE_FMU:-}" ] && [ -n "${SPINE_FMU3:-}" ]; then
@@ -160,6 +176,7 @@ step_valgrind() {
 step_python() {
     need_debs libtbb12 binutils
     need_venv
+    need_cofmupy_venv
     need_fmus
     say "pip install . into $VENV (the Python package spine_ejection, built by maturin)"
     # Built in the workspace's target directory, so the core and its dependencies compiled by

@@ -421,15 +421,6 @@ scalar_get_set!(
     |inst: &mut Fmi3Instance, vrs, values| inst.get_integer(vrs, values, &[Kind::Enumeration]),
     |inst: &mut Fmi3Instance, vrs, values| inst.set_integer(vrs, values, &[Kind::Enumeration])
 );
-scalar_get_set!(
-    /// Int32: the output `risk_level` (FMI 3.0's Int32 is FMI 2.0's Integer); there is no Int32
-    /// parameter, so a set is refused as for any output.
-    fmi3GetInt32,
-    fmi3SetInt32,
-    fmi3Int32,
-    |inst: &mut Fmi3Instance, vrs, values| inst.get_integer(vrs, values, &[Kind::Integer]),
-    |inst: &mut Fmi3Instance, vrs, values| inst.set_integer(vrs, values, &[Kind::Integer])
-);
 // Booleans are read and written as bytes, never as a Rust `bool` in the importer's memory: a
 // `bool` holding anything but 0 or 1 is undefined behaviour, and a C importer's array (or a
 // `uint8_t` buffer passed for it) may hold any byte. Any non-zero byte is true, as FMI 2.0 reads a
@@ -538,6 +529,12 @@ no_variables_of_type!(
     fmi3GetUInt16,
     fmi3SetUInt16,
     fmi3UInt16,
+    Call::SetDiscreteValues
+);
+no_variables_of_type!(
+    fmi3GetInt32,
+    fmi3SetInt32,
+    fmi3Int32,
     Call::SetDiscreteValues
 );
 no_variables_of_type!(

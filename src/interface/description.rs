@@ -331,14 +331,12 @@ pub fn variables() -> Vec<Variable> {
     );
     for quantity in added {
         let (description, declared_type) = added_output(quantity);
+        // Every output is a Real, `risk_level` too: co-simulation masters (cofmupy 1.0.0) read
+        // each output with fmi2GetReal / fmi3GetFloat64. It is `continuous`, as `risk_max`: in
+        // Model Exchange both change at accepted integrator steps, which are not events, and
+        // only `continuous` allows that (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4:
+        // a `discrete` variable changes only at events).
         list.output(quantity, description, declared_type);
-        if quantity == Quantity::RiskLevel {
-            // An Integer output changes only at events (FMI 2.0 section 2.2.7, FMI 3.0
-            // section 2.4.7.4: only Real / Float variables may be continuous).
-            let at = list.0.len() - 1;
-            list.0[at].kind = Kind::Integer;
-            list.0[at].variability = Variability::Discrete;
-        }
     }
     for (name, description) in INDICATOR_NAMES.iter().zip(INDICATOR_DESCRIPTIONS) {
         let declared_type = if name.ends_with("force") {
@@ -394,8 +392,8 @@ fn added_output(quantity: Quantity) -> (String, Option<&'static str>) {
             None,
         ),
         Quantity::RiskLevel => (
-            "Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max; -1 while no \
-             level has been in compression"
+            "Index (0 = Head_C1 ... 24 = L5_S1) of the level that set risk_max, as a \
+             floating-point whole number; -1 while no level has been in compression"
                 .into(),
             None,
         ),

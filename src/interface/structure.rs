@@ -200,15 +200,7 @@ fn probes(setting: (bool, f64)) -> Vec<(u32, Change)> {
 
 fn values(instance: &mut Instance<Quiet>, unknowns: &[u32]) -> Result<Vec<f64>, CallError> {
     let mut values = vec![0.0; unknowns.len()];
-    for (value, &unknown) in values.iter_mut().zip(unknowns) {
-        if variable(unknown).kind == Kind::Integer {
-            let mut i = [0i32];
-            instance.get_integer(&[unknown], &mut i, &[Kind::Integer])?;
-            *value = f64::from(i[0]);
-        } else {
-            instance.get_real(&[unknown], std::slice::from_mut(value))?;
-        }
-    }
+    instance.get_real(unknowns, &mut values)?;
     Ok(values)
 }
 

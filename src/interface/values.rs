@@ -175,13 +175,8 @@ impl<S: LogSink> Instance<S> {
     ) -> CallResult {
         self.require(Call::GetValues)?;
         self.require_values()?;
-        let mut outputs = false;
         for &vr in vrs {
-            outputs |= matches!(self.bound(vr, kinds)?.binding, Binding::Output(_));
-        }
-        if outputs {
-            // `risk_level`, the one Integer output: held as its index (or -1) in the outputs.
-            self.outputs()?;
+            self.bound(vr, kinds)?;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             *value = I::from_i32(match lookup(vr).map(|b| b.binding) {
@@ -189,7 +184,6 @@ impl<S: LogSink> Instance<S> {
                     Some(Value::Integer(i)) => i,
                     _ => 0,
                 },
-                Some(Binding::Output(q)) => self.flat_outputs[q.flat_index()] as i32,
                 _ => 0,
             });
         }

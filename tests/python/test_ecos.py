@@ -23,9 +23,8 @@ STOP = 0.5
 def test_ecos_runs_the_paper_ramp_as_fmpy_does(fmu, unzipdir, model_description):
     from ecospy import EcosSimulation, EcosSimulationStructure
 
-    # Ecos reads each output as a real property: the Real outputs (risk_level is an Integer).
-    outputs = [v.name for v in model_description.modelVariables
-               if v.causality == "output" and v.type == "Real"]
+    # Ecos reads each output as a real property; every output is a Real, risk_level too.
+    outputs = [v.name for v in model_description.modelVariables if v.causality == "output"]
     reference = simulate_fmu(unzipdir, fmi_type="CoSimulation", start_time=0.0, stop_time=STOP,
                              output_interval=H, input=ramp_signal(),
                              set_input_derivatives=False, output=outputs + ["seat_acceleration"])
