@@ -13,9 +13,8 @@ use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::{
     fmi3Discard, fmi3DoStep, fmi3EnterContinuousTimeMode, fmi3EnterEventMode, fmi3Error,
     fmi3Float64, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStates,
-    fmi3GetEventIndicators, fmi3GetNumberOfEventIndicators, fmi3OK, fmi3Reset,
-    fmi3SetBoolean, fmi3SetContinuousStates, fmi3Status, fmi3UpdateDiscreteStates,
-    fmi3ValueReference,
+    fmi3GetEventIndicators, fmi3GetNumberOfEventIndicators, fmi3OK, fmi3Reset, fmi3SetBoolean,
+    fmi3SetContinuousStates, fmi3Status, fmi3UpdateDiscreteStates, fmi3ValueReference,
 };
 use spine_ejection::parameter::{Parameter, Value};
 use spine_ejection::parameters::Parameters;
@@ -789,10 +788,7 @@ fn new_parameters_at_and_past_the_ends_of_their_ranges() {
             );
             let values = fmu.get_reals(&all);
             if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-                panic!(
-                    "{label}, step {k}: {} is {:?}",
-                    name(all[i]), values[i]
-                );
+                panic!("{label}, step {k}: {} is {:?}", name(all[i]), values[i]);
             }
         }
     };
@@ -881,10 +877,7 @@ fn fmi3_new_parameters_at_and_past_the_ends_of_their_ranges() {
             assert_eq!(status, fmi3OK, "{label}, step {k}: {:?}", fmu.errors());
             let values = fmu.get(&all);
             if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-                panic!(
-                    "{label}, step {k}: {} is {:?}",
-                    name(all[i]), values[i]
-                );
+                panic!("{label}, step {k}: {} is {:?}", name(all[i]), values[i]);
             }
         }
     };

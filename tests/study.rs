@@ -469,3 +469,77 @@ fn refusals_print_numbers_in_their_shortest_form() {
     let long = spec("runs = \"grid\"\n[factors]\ncritical_time = [1e300]\n").unwrap_err();
     assert!(!long.contains("0000000000"), "{long}");
 }
+
+/// The backticked names of `text` between `<!-- {marker} -->` and `<!-- /{marker} -->`.
+fn listed<'a>(text: &'a str, marker: &str) -> Vec<&'a str> {
+    let open = format!("<!-- {marker} -->");
+    let start = text.find(&open).expect("the opening marker") + open.len();
+    let end = start + text[start..].find(&format!("<!-- /{marker} -->")).unwrap();
+    text[start..end].split('`').skip(1).step_by(2).collect()
+}
+
+/// A column's output with its disc or body replaced by `<disc>` or `<body>`.
+fn family(name: &str) -> String {
+    use spine_ejection::levels::{BODY_NAMES, DISC_NAMES};
+    match name.split_once('.') {
+        Some((level, rest)) if DISC_NAMES.contains(&level) => format!("<disc>.{rest}"),
+        Some((level, rest)) if BODY_NAMES.contains(&level) => format!("<body>.{rest}"),
+        _ => name.to_string(),
+    }
+}
+
+/// docs/studies.md lists a study's result columns as the table has them: the outputs' `.max`
+/// and `.min` columns by family, in order, then the injury measures.
+#[test]
+fn the_documented_result_columns_are_the_studys() {
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/studies.md"))
+            .unwrap();
+    let study =
+        Study::new(spec("runs = \"grid\"\n[factors]\ncushion = [true]\n").unwrap()).unwrap();
+    let names: Vec<&str> = study.columns().iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names[..2], ["run", "cushion"]);
+    let mut outputs: Vec<String> = Vec::new();
+    for output in names[2..].iter().filter_map(|n| n.strip_suffix(".max")) {
+        let family = family(output);
+        if !outputs.contains(&family) {
+            outputs.push(family);
+        }
+    }
+    assert_eq!(listed(&doc, "outputs"), outputs);
+    let injury: Vec<&str> = names
+        .iter()
+        .copied()
+        .filter(|n| !n.ends_with(".max") && !n.ends_with(".min"))
+        .skip(2)
+        .collect();
+    assert_eq!(listed(&doc, "injury"), injury);
+    assert_eq!(
+        names.len(),
+        2 + 2 * Quantity::all(true).len() + injury.len()
+    );
+}
+
+/// The README and Python's `simulate` give the sample cap the runner sets.
+#[test]
+fn the_documented_sample_cap_is_the_runners() {
+    let digits = spine_ejection::study::runner::MAX_HISTORY_SAMPLES.to_string();
+    let mut cap = String::new();
+    for (k, digit) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k).is_multiple_of(3) {
+            cap.push(',');
+        }
+        cap.push(digit);
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (file, phrase) in [
+        ("README.md", format!("than {cap} samples")),
+        (
+            "python/spine_ejection/__init__.py",
+            format!("at most {cap} of them"),
+        ),
+    ] {
+        let text = std::fs::read_to_string(root.join(file)).unwrap();
+        assert!(text.contains(&phrase), "{file} does not say {phrase:?}");
+    }
+}

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write;
 
 use crate::model_description::{self as md, Written};
+use crate::variable_list;
 
 /// One variable, its attributes as written in the XML.
 #[derive(Debug, Clone, PartialEq)]
@@ -209,10 +210,13 @@ impl Interface {
 }
 
 /// The placeholders of the template, each replaced by its rendered section.
-pub const PLACEHOLDERS: [&str; 7] = [
+pub const PLACEHOLDERS: [&str; 10] = [
     "<!-- fmu:version -->",
     "<!-- fmu:version-note -->",
     "<!-- fmu:identity -->",
+    "<!-- fmu:signals -->",
+    "<!-- fmu:parameters -->",
+    "<!-- fmu:state-count -->",
     "<!-- fmu:capabilities -->",
     "<!-- fmu:feedthrough -->",
     "<!-- fmu:units -->",
@@ -230,6 +234,20 @@ pub fn render(template: &str, interface: &Interface) -> Result<String, String> {
             "<!-- fmu:version -->" => format!("FMI {}", escape(&interface.fmi_version)),
             "<!-- fmu:version-note -->" => version_note(interface),
             "<!-- fmu:identity -->" => identity(interface),
+            "<!-- fmu:signals -->" => format!(
+                "{}\n{}",
+                variable_list::html_table(interface, variable_list::GROUPS[0]),
+                variable_list::html_table(interface, variable_list::GROUPS[1])
+            ),
+            "<!-- fmu:parameters -->" => {
+                variable_list::html_table(interface, variable_list::GROUPS[2])
+            }
+            "<!-- fmu:state-count -->" => interface
+                .variables
+                .iter()
+                .filter(|v| v.derivative_of.is_some())
+                .count()
+                .to_string(),
             "<!-- fmu:capabilities -->" => capabilities(interface),
             "<!-- fmu:feedthrough -->" => feedthrough(interface),
             "<!-- fmu:units -->" => units(interface),
@@ -575,10 +593,48 @@ mod tests {
 
     use std::sync::LazyLock;
 
+    use spine_ejection::Quantity;
+    use spine_ejection::interface::variables::{STATE_VECTOR, VARIABLES};
+    use spine_ejection::levels::DISC_COUNT;
+    use spine_ejection::parameter::Parameter;
+
     static WRITTEN: LazyLock<Written> = LazyLock::new(|| md::write().unwrap());
 
     fn fmi2() -> Interface {
         Interface::new(false, &WRITTEN)
+    }
+
+    /// The parameters of the table.
+    const PARAMETERS: usize = Parameter::COUNT;
+
+    /// The core's outputs.
+    fn outputs() -> usize {
+        Quantity::all(true).len()
+    }
+
+    /// The signal and parameter tables name the outputs and parameters added since the first
+    /// interface, and the state count is the state vector's.
+    #[test]
+    fn the_interface_tables_come_from_the_description() {
+        let template = PLACEHOLDERS.join("\n");
+        let html = render(&template, &fmi2()).unwrap();
+        for name in [
+            "seat_acceleration",
+            "&lt;disc&gt;.risk",
+            "risk_max",
+            "risk_level",
+            "DRI_injury_probability",
+            "cushion.force",
+            "occupant.mass",
+            "cushion.k_bottom",
+            "cushion.bottom_out",
+            "&lt;body&gt;.m",
+        ] {
+            assert!(html.contains(&format!("<td><code>{name}</code>")), "{name}");
+        }
+        assert!(html.contains(&format!("<code>&lt;disc&gt;.risk</code> ({DISC_COUNT})")));
+        let states = format!("\n{}\n", STATE_VECTOR.len());
+        assert!(html.contains(&states), "the state count");
     }
 
     #[test]
@@ -598,11 +654,16 @@ mod tests {
         assert!(html.contains("<code>L5_S1.compression</code>"));
         assert!(html.contains("DRI &lt;= 18"), "descriptions are escaped");
         assert!(html.contains("<code>mm</code>: factor 1000"));
-        assert!(html.contains("<h3 id=\"variables-parameters\">Parameters (66)</h3>"));
+        assert!(html.contains(&format!(
+            "<h3 id=\"variables-parameters\">Parameters ({PARAMETERS})</h3>"
+        )));
         assert!(html.contains("1 = <code>exact</code>, 2 = <code>newmark</code>"));
         assert!(html.contains("<code>canInterpolateInputs</code></td><td><code>true</code>"));
         assert!(html.contains("<code>logAll</code>: Everything above"));
-        assert!(html.contains("(2 of 110): <code>Pelvis.force</code>, <code>seat_force</code>."));
+        assert!(html.contains(&format!(
+            "(2 of {}): <code>Pelvis.force</code>, <code>seat_force</code>.",
+            outputs()
+        )));
         assert!(html.contains("stopTime = 0.5"));
     }
 
@@ -631,10 +692,12 @@ mod tests {
                 "{text}"
             );
         }
-        assert!(
-            variable_counts(&fmi2())
-                .starts_with("288 in all: 1 input, 110 outputs, 66 parameters, ")
+        let expected = format!(
+            "{} in all: 1 input, {} outputs, {PARAMETERS} parameters, ",
+            VARIABLES.len(),
+            outputs()
         );
+        assert!(variable_counts(&fmi2()).starts_with(&expected));
     }
 
     #[test]

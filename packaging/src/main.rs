@@ -5,9 +5,10 @@
 //! `<target>/fmu/SpineEjection.fmu` (FMI 2.0, modelDescription.xml), printing `wrote <path>` for
 //! each, the FMI 2.0 one last. One library exports both symbol sets.
 //!
-//! `cargo run --release -p packaging -- model-description` rewrites modelDescription.xml and
-//! fmi3/modelDescription.xml from the interface's description (see [`model_description`]);
-//! packaging refuses committed descriptions that are not what it writes.
+//! `cargo run --release -p packaging -- model-description` rewrites modelDescription.xml,
+//! fmi3/modelDescription.xml and the variable list of docs/fmu.md from the interface's
+//! description (see [`model_description`], [`variable_list`]); packaging refuses committed files
+//! that are not what it writes.
 //!
 //! The target directory is the one cargo itself uses (`cargo metadata`), so CARGO_TARGET_DIR and
 //! `build.target-dir` are honoured. The documentation's variable tables are rendered from the
@@ -16,6 +17,7 @@
 mod archive;
 mod doc;
 mod model_description;
+mod variable_list;
 
 use model_description::{COMMAND, FMI2_PATH, FMI3_PATH, Written};
 
@@ -67,16 +69,32 @@ fn run() -> Result<Vec<PathBuf>, String> {
         [command] if command == COMMAND => write_model_descriptions(&root),
         _ => Err(format!(
             "unexpected arguments {arguments:?}: `cargo run --release -p packaging` writes both \
-             FMUs, `cargo run --release -p packaging -- {COMMAND}` rewrites {FMI2_PATH} and \
-             {FMI3_PATH}"
+             FMUs, `cargo run --release -p packaging -- {COMMAND}` rewrites {FMI2_PATH}, \
+             {FMI3_PATH} and the variable list of {}",
+            variable_list::FMU_MD_PATH
         )),
     }
 }
 
+/// docs/fmu.md with its variable list written from `written`.
+fn fmu_md(root: &Path, written: &Written) -> Result<String, String> {
+    let document = read_text(&root.join(variable_list::FMU_MD_PATH), "the FMU document")?;
+    let list = variable_list::markdown(
+        &doc::Interface::new(false, written),
+        &doc::Interface::new(true, written),
+    );
+    variable_list::with_list(&document, &list)
+}
+
 fn write_model_descriptions(root: &Path) -> Result<Vec<PathBuf>, String> {
     let written = model_description::write()?;
+    let fmu_md = fmu_md(root, &written)?;
     let mut paths = Vec::new();
-    for (file, text) in [(FMI2_PATH, written.fmi2), (FMI3_PATH, written.fmi3)] {
+    for (file, text) in [
+        (FMI2_PATH, written.fmi2),
+        (FMI3_PATH, written.fmi3),
+        (variable_list::FMU_MD_PATH, fmu_md),
+    ] {
         let path = root.join(file);
         let folder = path.parent().expect("a model description lies in a folder");
         std::fs::create_dir_all(folder)
@@ -135,6 +153,15 @@ fn package(root: &Path) -> Result<Vec<PathBuf>, String> {
                 path.display()
             ));
         }
+    }
+    if read_text(&root.join(variable_list::FMU_MD_PATH), "the FMU document")?
+        != fmu_md(root, &written)?
+    {
+        return Err(format!(
+            "the variable list of {} is not what the interface's description gives: run `cargo \
+             run --release -p packaging -- {COMMAND}` and commit the result",
+            variable_list::FMU_MD_PATH
+        ));
     }
     let fmus = [
         Fmu::new(true, &written, &template)?,
@@ -288,6 +315,43 @@ mod tests {
             !fmi2.documentation.contains("fmi3"),
             "an FMI 3.0 note on the FMI 2.0 page"
         );
+        // The sections before "All variables" name every output and parameter family.
+        let section = |html: &'_ str, id: &str| -> String {
+            let start = html.find(&format!("<h2 id=\"{id}\">")).unwrap();
+            let end = start + 4 + html[start + 4..].find("<h2 ").unwrap();
+            html[start..end].to_string()
+        };
+        let html = &fmi2.documentation;
+        let interface = section(html, "interface");
+        for name in [
+            "&lt;disc&gt;.risk",
+            "risk_max",
+            "risk_level",
+            "cushion.force",
+            "DRI_injury_probability",
+        ] {
+            assert!(
+                interface.contains(&format!("<code>{name}</code>")),
+                "{name}"
+            );
+        }
+        let parameters = section(html, "parameters");
+        for name in ["occupant.mass", "cushion.separation", "cushion.k_bottom"] {
+            assert!(
+                parameters.contains(&format!("<code>{name}</code>")),
+                "{name}"
+            );
+        }
+        // Out-of-range parameters are refused by their setter, the input is used with a Warning
+        // (src/interface/values.rs, set_real).
+        assert!(parameters.contains("is refused by the <code>fmi2SetReal</code>"));
+        assert!(
+            parameters.contains(
+                "is used, and\n<code>fmi2SetReal</code> answers <code>fmi2Warning</code>"
+            )
+        );
+        let states = spine_ejection::interface::variables::STATE_VECTOR.len();
+        assert!(html.contains(&format!("integrates {states} continuous states")));
         let html = &fmi3.documentation;
         assert!(
             html.contains("<code>fmi2SetReal / fmi2GetReal</code> &rarr; <code>fmi3SetFloat64")

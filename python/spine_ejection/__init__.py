@@ -76,7 +76,7 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
     """Simulates one ejection driven by a sampled seat acceleration.
 
     Args:
-        times: sample times (s), increasing, at most 6,024,095 of them (the CLI's cap, 4 GB
+        times: sample times (s), increasing, at most 4,464,285 of them (the CLI's cap, 4 GB
             of outputs); the occupant is at rest at ``times[0]``. Two samples at one time are a jump of the
             input there, with an output row for each side.
         seat_acceleration: seat acceleration (m/s², positive up) at ``times``, linear between
@@ -95,7 +95,8 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
     Returns:
         ``time`` and every FMU output (``Head_C1.compression`` ... ``L5_S1.force``,
         ``Head.force`` ... ``Pelvis.force``, ``seat_force``, ``head_acceleration``, ``DRI``,
-        ``DRI_max``, and ``cushion.compression`` with a cushion), each an array at ``times``.
+        ``DRI_max``, ``cushion.compression`` with a cushion, ``cushion.force``, ``<disc>.risk``,
+        ``risk_max``, ``risk_level``, ``DRI_injury_probability``), each an array at ``times``.
 
     Raises:
         ValueError: an unknown, non-finite or out-of-range parameter, or a bad input, named
