@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiStatus};
-use fmi_support::{output_vrs, paper_pulse, vr};
+use fmi_support::{paper_pulse, vr};
 use spine_ejection::fmi2::interface::GUID;
 use spine_ejection::{Quantity, Simulation, Solver, SpineModel};
 
@@ -38,6 +38,12 @@ fn start(import: &Fmi2Import, name: &str) -> Instance {
     inst
 }
 
+/// Every output, read as a Real as masters such as cofmupy 1.0.0 read all of them
+/// (`risk_level` included).
+fn output_vrs() -> Vec<u32> {
+    Quantity::all(true).iter().map(|q| vr(&q.name())).collect()
+}
+
 /// The paper's pulse, sampled at each communication point and held over the step (the importer
 /// sets no input derivatives): the outputs after each step.
 fn run(inst: &mut Instance, first: usize, last: usize) -> Vec<Vec<f64>> {
@@ -60,7 +66,7 @@ fn run(inst: &mut Instance, first: usize, last: usize) -> Vec<Vec<f64>> {
 fn core_held(steps: usize) -> Vec<Vec<f64>> {
     let pulse = paper_pulse();
     let mut sim = Simulation::new(SpineModel::paper(), Solver::Exact).unwrap();
-    let all = Quantity::base(true);
+    let all = Quantity::all(true);
     (0..steps)
         .map(|k| {
             let a = pulse.right_value(k as f64 * H);
@@ -237,9 +243,15 @@ fn model_exchange_through_the_importer_integrates_to_the_exact_solution() {
     let mut values = vec![0.0; outputs.len()];
     inst.get_real(&outputs, &mut values).unwrap();
     let expected = core.outputs(pulse.left_value(0.25));
-    for (q, value) in Quantity::base(true).iter().zip(&values) {
-        if *q == Quantity::DriMax {
-            continue; // in Model Exchange, the maximum over the accepted steps only
+    for (q, value) in Quantity::all(true).iter().zip(&values) {
+        if matches!(
+            q,
+            Quantity::DriMax
+                | Quantity::DriInjuryProbability
+                | Quantity::RiskMax
+                | Quantity::RiskLevel
+        ) {
+            continue; // in Model Exchange, maxima over the accepted steps only
         }
         let e = expected.get(*q);
         assert!(

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
-use fmi_support::{output_vrs, paper_pulse, vr};
+use fmi_support::{paper_pulse, vr};
 use spine_ejection::fmi2::interface::STATE_COUNT;
 use spine_ejection::{Quantity, Simulation, Solver, SpineModel};
 
@@ -33,10 +33,12 @@ fn importer_runs_co_simulation_equal_to_the_core() {
     inst.enter_initialization_mode(None, 0.0, Some(0.5))
         .unwrap();
     inst.exit_initialization_mode().unwrap();
-    let (input, outputs) = (vr("seat_acceleration"), output_vrs());
+    // Every output, read as a Float64 as cofmupy 1.0.0 reads all of them (risk_level too).
+    let all = Quantity::all(true);
+    let outputs: Vec<u32> = all.iter().map(|q| vr(&q.name())).collect();
+    let input = vr("seat_acceleration");
     let pulse = paper_pulse();
     let mut sim = Simulation::new(SpineModel::paper(), Solver::Exact).unwrap();
-    let all = Quantity::base(true);
     for k in 0..300 {
         let t = k as f64 * H;
         let a = pulse.right_value(t);
