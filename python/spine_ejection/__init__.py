@@ -98,7 +98,8 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
     Returns:
         ``time`` and every FMU output (``Head_C1.compression`` ... ``L5_S1.force``,
         ``Head.force`` ... ``Pelvis.force``, ``seat_force``, ``head_acceleration``, ``DRI``,
-        ``DRI_max``, and ``cushion.compression`` with a cushion), each an array at ``times``.
+        ``DRI_max``, ``cushion.compression`` with a cushion, ``cushion.force``, ``<disc>.risk``,
+        ``risk_max``, ``risk_level``, ``DRI_injury_probability``), each an array at ``times``.
 
     Raises:
         ValueError: an unknown, non-finite or out-of-range parameter, or a bad input, named
