@@ -906,11 +906,20 @@ impl ContactIntegrator {
                 v.len()
             )));
         }
+        // The regime the state lies in, which the step starts from (a `regime` inconsistent
+        // with the state is replaced by it); a failure names it, not only the regime whose
+        // propagator failed further into the step.
+        let from = self.regime_at(x, v);
         let [mut z, mut next] =
             std::mem::replace(&mut self.scratch, [DVector::zeros(0), DVector::zeros(0)]);
         let result = self.step(x, v, regime, h, u_start, u_end, &mut z, &mut next);
         self.scratch = [z, next];
-        result
+        let starting = |why| format!("a step of {h:?} s from the {from:?} regime: {why}");
+        result.map_err(|e| match e {
+            Error::Numerical(why) => Error::Numerical(starting(why.to_string()).into()),
+            Error::InvalidInput(why) => Error::InvalidInput(starting(why)),
+            other => other,
+        })
     }
 
     #[allow(clippy::too_many_arguments)]

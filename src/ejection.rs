@@ -113,7 +113,7 @@ fn positive(what: &str, value: f64) -> Result<(), Error> {
         Ok(())
     } else {
         Err(Error::InvalidParameter(format!(
-            "{what} must be finite and positive, got {value}"
+            "{what} must be finite and positive, got {value:?}"
         )))
     }
 }

@@ -57,3 +57,51 @@ pub struct Chattering {
     /// How far into the step (s) the switch past the last one allowed was found.
     pub at: f64,
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::filter::{ChannelFrequencyClass, cfc_filter};
+    use crate::newmark::{NewmarkParameters, substep_count};
+
+    /// Numbers in the core's messages print in their shortest round-trip form (`1e300`,
+    /// `1e-300`), never as hundreds of digits.
+    #[test]
+    fn numbers_in_core_errors_print_short() {
+        let messages = [
+            (substep_count(1e300, 2e-4).unwrap_err(), ["1e300", "0.0002"]),
+            (
+                NewmarkParameters {
+                    gamma: 1e300,
+                    beta: -5e-324,
+                }
+                .validate()
+                .unwrap_err(),
+                ["1e300", "-5e-324"],
+            ),
+            (
+                crate::model::rayleigh_coefficients(1e300, -1.0, 1e-300, 0.0).unwrap_err(),
+                ["1e300", "1e-300"],
+            ),
+            (
+                crate::ejection::ramp_rate(-1e300, 1.0).unwrap_err(),
+                ["-1e300", "-1e300"],
+            ),
+            (
+                cfc_filter(
+                    &[0.0, 1.0],
+                    1e300,
+                    ChannelFrequencyClass::from_number(60).unwrap(),
+                )
+                .unwrap_err(),
+                ["1e-300", "Hz"],
+            ),
+        ];
+        for (error, needles) in messages {
+            let text = error.to_string();
+            assert!(text.len() < 200, "{} characters: {text}", text.len());
+            for needle in needles {
+                assert!(text.contains(needle), "{needle} in {text}");
+            }
+        }
+    }
+}

@@ -114,14 +114,14 @@ pub fn cfc_filter(
 ) -> Result<Vec<f64>, Error> {
     if !(step.is_finite() && step > 0.0) {
         return Err(Error::InvalidParameter(format!(
-            "sampling interval must be finite and positive, got {step}"
+            "sampling interval must be finite and positive, got {step:?}"
         )));
     }
     let sampling_frequency = 1.0 / step;
     let minimum = 6.0 * cfc.corner_frequency();
     if sampling_frequency < minimum {
         return Err(Error::InvalidParameter(format!(
-            "CFC {} needs a sampling frequency of at least {minimum} Hz (6 × F_N), got {sampling_frequency} Hz",
+            "CFC {} needs a sampling frequency of at least {minimum:?} Hz (6 × F_N), got {sampling_frequency:?} Hz",
             cfc.number()
         )));
     }

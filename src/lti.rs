@@ -125,7 +125,7 @@ impl Discretization {
             Ok(())
         } else {
             Err(NumericalError(format!(
-                "the exact discretisation of a {h} s step misses the static solution by a \
+                "the exact discretisation of a {h:?} s step misses the static solution by a \
                  relative {worst:e}: the system is too ill-conditioned for this step"
             )))
         }

@@ -316,7 +316,7 @@ impl ModeStep {
             .fold(0.0, f64::max);
         if !norm.is_finite() {
             return Err(Error::Numerical(
-                format!("the modal step of {h} s is not finite").into(),
+                format!("the modal step of {h:?} s is not finite").into(),
             ));
         }
         if norm > FIXED_SIZE_MAX_NORM {
@@ -401,7 +401,7 @@ impl ModeStep {
         if !(stiffness.is_finite() && stiffness > 0.0) {
             return Err(Error::Numerical(
                 format!(
-                    "the Newmark effective stiffness for a {h} s step is not positive definite"
+                    "the Newmark effective stiffness for a {h:?} s step is not positive definite"
                 )
                 .into(),
             ));
@@ -478,7 +478,7 @@ impl ModeStep {
         } else {
             Err(Error::Numerical(
                 format!(
-                    "the exact modal step of {h} s misses the static solution by a relative \
+                    "the exact modal step of {h:?} s misses the static solution by a relative \
                  {worst:e}: the mode is too ill-conditioned for this step"
                 )
                 .into(),
@@ -769,7 +769,7 @@ impl ModalIntegrator {
         parameters.validate()?;
         if !(max_step.is_finite() && max_step > 0.0) {
             return Err(Error::InvalidParameter(format!(
-                "the Newmark step must be finite and positive, got {max_step}"
+                "the Newmark step must be finite and positive, got {max_step:?}"
             )));
         }
         let mut integrator = Self::new(model)?;

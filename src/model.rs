@@ -9,6 +9,7 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use crate::Error;
 use crate::fracture::disc_strengths;
 use crate::levels::{BODY_COUNT, DISC_COUNT};
+use crate::limits::SEAT_ACCELERATION;
 use crate::parameter::Parameter;
 use crate::subject::Subject;
 use crate::tridiagonal::SymmetricTridiagonal;
@@ -329,6 +330,123 @@ impl SpineModel {
     }
 }
 
+/// How stiff the model is for an explicit integrator: what a Model Exchange importer's fixed
+/// step must respect.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExplicitLimit {
+    /// The stiffest rate (1/s): the largest eigenvalue magnitude |λ| of the state matrix, over
+    /// the regimes of the cushion's contact law.
+    pub rate: f64,
+    /// The longest step (s) forward Euler is stable at: the least 2·(−Re λ)/|λ|² over the
+    /// eigenvalues λ ≠ 0 (|1 + hλ| ≤ 1), which is 2/|λ| for a real one; 0 when a mode has no
+    /// damping (then no step is stable).
+    pub euler_step: f64,
+}
+
+/// A disc compressed or stretched by more than this (m) is past any motion of a spine: a disc
+/// is about 1 cm tall and the seated spine from head to pelvis about 0.6 m.
+pub const IMPOSSIBLE_COMPRESSION: f64 = 1.0;
+
+/// A disc compressing or extending faster than this (m/s) is past any motion of a spine: five
+/// times the whole velocity an ejection seat gives its occupant (about 20 m/s).
+pub const IMPOSSIBLE_COMPRESSION_RATE: f64 = 100.0;
+
+/// How many times its static compression under the declared largest seat acceleration (plus
+/// gravity) a disc must pass, and that compression times the disc's own rate √(k/m) its
+/// compression rate, before its state is taken as a diverged integration, where these exceed
+/// [`IMPOSSIBLE_COMPRESSION`] and [`IMPOSSIBLE_COMPRESSION_RATE`] (extreme masses and
+/// stiffnesses).
+pub const STATIC_MARGIN: f64 = 10.0;
+
+/// A disc whose state no motion of a spine reaches ([`SpineModel::disc_past_bound`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PastBound {
+    /// The disc (`DISC_NAMES` order).
+    pub disc: usize,
+    /// Its compression (m), or its compression rate (m/s).
+    pub value: f64,
+    /// The bound `value` passes (m, or m/s).
+    pub bound: f64,
+    /// Whether `value` is the compression rate rather than the compression.
+    pub rate: bool,
+}
+
+impl SpineModel {
+    /// The model's [`ExplicitLimit`], from the eigenvalues of its state matrix in each regime
+    /// of the contact law (in contact; bottomed, with k_bottom on the pelvis; airborne, without
+    /// the cushion).
+    pub fn explicit_limit(&self) -> ExplicitLimit {
+        let n = self.dof();
+        let (a, _) = self.state_space();
+        let mut matrices = vec![a.clone()];
+        if let Some(cushion) = self.options.cushion {
+            let (pelvis, m) = (n - 1, self.mass[n - 1]);
+            if let Some(b) = self.options.contact.bottoming {
+                let mut bottomed = a.clone();
+                bottomed[(n + pelvis, pelvis)] -= b.stiffness / m;
+                matrices.push(bottomed);
+            }
+            if self.options.contact.separation {
+                let mut airborne = a;
+                airborne[(n + pelvis, pelvis)] += cushion.stiffness / m;
+                airborne[(n + pelvis, n + pelvis)] += cushion.damping / m;
+                matrices.push(airborne);
+            }
+        }
+        let eigenvalues: Vec<_> = matrices
+            .iter()
+            .flat_map(|a| a.complex_eigenvalues().iter().copied().collect::<Vec<_>>())
+            .collect();
+        let rate = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let euler_step = eigenvalues
+            .iter()
+            .filter(|l| l.norm() > 1e-9 * rate)
+            .map(|l| (2.0 * -l.re / l.norm_sqr()).max(0.0))
+            .fold(f64::INFINITY, f64::min);
+        ExplicitLimit { rate, euler_step }
+    }
+
+    /// The largest compression (or stretch, m) and compression rate (m/s) disc `j` may show
+    /// before its state is taken as a diverged integration: [`IMPOSSIBLE_COMPRESSION`] and
+    /// [`IMPOSSIBLE_COMPRESSION_RATE`], or [`STATIC_MARGIN`] times its static compression under
+    /// the declared largest seat acceleration plus gravity (and that times √(k/m) of the disc
+    /// and the body on it), if larger.
+    pub fn compression_bounds(&self, j: usize) -> (f64, f64) {
+        let load =
+            (SEAT_ACCELERATION.max + self.options.gravity) * self.mass[..=j].iter().sum::<f64>();
+        let k = self.subject.stiffnesses[j];
+        let compression = STATIC_MARGIN * load / k;
+        (
+            IMPOSSIBLE_COMPRESSION.max(compression),
+            IMPOSSIBLE_COMPRESSION_RATE.max(compression * (k / self.mass[j]).sqrt()),
+        )
+    }
+
+    /// The first disc whose compression or compression rate at the relative displacements `x`
+    /// and velocities `v` passes its [`Self::compression_bounds`]: the state of an integration
+    /// that has diverged, not of any motion.
+    pub fn disc_past_bound(&self, x: &[f64], v: &[f64]) -> Option<PastBound> {
+        let difference = |s: &[f64], j: usize| {
+            let at = |i: usize| s.get(i).copied().unwrap_or(0.0);
+            at(j + 1) - at(j)
+        };
+        (0..DISC_COUNT).find_map(|j| {
+            let (compression, rate) = (difference(x, j), difference(v, j));
+            let (most, fastest) = self.compression_bounds(j);
+            let past = |value: f64, bound: f64, rate: bool| {
+                let disc = j;
+                (!(value.abs() <= bound)).then_some(PastBound {
+                    disc,
+                    value,
+                    bound,
+                    rate,
+                })
+            };
+            past(compression, most, false).or_else(|| past(rate, fastest, true))
+        })
+    }
+}
+
 /// Rayleigh coefficients (α, β) giving damping ratio ζ₁ at f₁ and ζ₂ at f₂ (Hz), from
 /// ζ(ω) = α/(2ω) + βω/2.
 pub fn rayleigh_coefficients(
@@ -343,7 +461,7 @@ pub fn rayleigh_coefficients(
     if !valid || f1 <= 0.0 || f2 <= 0.0 || f1 == f2 {
         return Err(Error::InvalidParameter(format!(
             "Rayleigh fit needs two distinct positive frequencies and non-negative ratios, got \
-             f1={f1}, zeta1={zeta1}, f2={f2}, zeta2={zeta2}"
+             f1={f1:?}, zeta1={zeta1:?}, f2={f2:?}, zeta2={zeta2:?}"
         )));
     }
     let (w1, w2) = (std::f64::consts::TAU * f1, std::f64::consts::TAU * f2);

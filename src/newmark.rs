@@ -39,7 +39,7 @@ impl NewmarkParameters {
             Ok(())
         } else {
             Err(Error::InvalidParameter(format!(
-                "Newmark parameters need gamma >= 0 and 0 < beta <= 1/2, got gamma={}, beta={}",
+                "Newmark parameters need gamma >= 0 and 0 < beta <= 1/2, got gamma={:?}, beta={:?}",
                 self.gamma, self.beta
             )))
         }
@@ -69,7 +69,7 @@ pub fn substep_count(h: f64, max_step: f64) -> Result<usize, Error> {
     let substeps = (h / max_step * (1.0 - 1e-12)).ceil().max(1.0);
     if substeps > NEWMARK_MAX_SUBSTEPS {
         return Err(Error::InvalidInput(format!(
-            "a {h} s step would take {substeps:e} Newmark steps of {max_step} s, more than \
+            "a {h:?} s step would take {substeps:.1e} Newmark steps of {max_step:?} s, more than \
              {NEWMARK_MAX_SUBSTEPS:e}: use shorter communication steps or the exact solver"
         )));
     }
@@ -132,17 +132,16 @@ impl StepSize {
         key: (u64, usize),
     ) -> Result<Self, Error> {
         let constants = Constants::new(parameters, h);
-        let factor =
-            model
-                .stiffness()
-                .plus_scaled(model.damping(), constants.a1)
-                .plus_scaled_diagonal(model.masses(), constants.a0)
-                .factor()
-                .ok_or_else(|| {
-                    Error::Numerical(format!(
-                    "the Newmark effective stiffness for a {h} s step is not positive definite"
+        let factor = model
+            .stiffness()
+            .plus_scaled(model.damping(), constants.a1)
+            .plus_scaled_diagonal(model.masses(), constants.a0)
+            .factor()
+            .ok_or_else(|| {
+                Error::Numerical(format!(
+                    "the Newmark effective stiffness for a {h:?} s step is not positive definite"
                 ).into())
-                })?;
+            })?;
         Ok(Self {
             key,
             factor,

@@ -274,7 +274,9 @@ fn refusals_name_fmi3_states() {
     let errors = fmu.errors();
     assert_eq!(
         errors,
-        ["fmi3EnterInitializationMode: not allowed in state StepMode (allowed in [Instantiated])"]
+        [
+            "fmi3EnterInitializationMode: not allowed in state StepMode; it is allowed only in Instantiated"
+        ]
     );
     fmu.clear_messages();
     let mut n = 0;

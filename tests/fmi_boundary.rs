@@ -79,6 +79,44 @@ fn a_call_refused_after_an_error_names_that_error() {
     );
 }
 
+/// After an error, a refusal says which states the call is allowed in without reading as if
+/// it were allowed now, and names the state the instance is in.
+#[test]
+fn a_refusal_after_an_error_does_not_read_as_allowed() {
+    let fmu3 = Fmu3::new(false);
+    fmu3.initialize();
+    assert_eq!(fmu3.set(1_000_000, 1.0), fmi3Error);
+    fmu3.clear_messages();
+    assert_eq!(fmu3.step(0.0, H).0, fmi3Error);
+    let errors = fmu3.errors();
+    assert!(
+        errors.iter().any(|e| e.contains("in state Terminated")
+            && e.contains("it is allowed only in StepMode")
+            && !e.contains("(allowed in")),
+        "{errors:?}"
+    );
+}
+
+/// fmi3Terminate after an error: the instance is in Terminated already (FMI 3.0 section
+/// 2.3.1), where fmi3Terminate is not allowed (sections 2.3.4 and 2.3.8; Reference-FMUs'
+/// MASK_fmi3Terminate), so it returns fmi3Error as section 2.2.4 requires, saying that no
+/// fmi3Terminate is needed and naming the earlier error; fmi3FreeInstance then frees it.
+#[test]
+fn fmi3_terminate_after_an_error_says_it_is_not_needed() {
+    let fmu3 = Fmu3::new(false);
+    fmu3.initialize();
+    assert_eq!(fmu3.set(1_000_000, 1.0), fmi3Error);
+    fmu3.clear_messages();
+    assert_eq!(unsafe { fmi3Terminate(fmu3.instance) }, fmi3Error);
+    let errors = fmu3.errors();
+    assert!(
+        errors.len() == 1
+            && errors[0].starts_with("fmi3Terminate: not needed: the instance is terminated")
+            && errors[0].contains("unknown value reference 1000000"),
+        "{errors:?}"
+    );
+}
+
 #[test]
 fn newmark_in_model_exchange_is_warned_about() {
     let (fmu, _) = Fmu::try_new("spine", fmi2ModelExchange, GUID, None, false, |_| {});

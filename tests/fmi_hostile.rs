@@ -30,6 +30,7 @@ use fmi_support::*;
 use spine_ejection::fmi2::interface::{GUID, STATE_COUNT, TIME};
 use spine_ejection::fmi2::*;
 use spine_ejection::fmi3::*;
+use spine_ejection::subject::{BODY_COUNT, BODY_NAMES, DISC_COUNT, DISC_NAMES};
 
 /// What a case must do within: 1 s in an optimized build; an unoptimized one (a plain `cargo
 /// test`) runs the same code about ten times slower and is given ten times as long.
@@ -58,6 +59,16 @@ fn cases() -> Vec<Case> {
         "step h = 1e6 s up to stopTime" => long_step(1e6, true);
         "step h = 1e17 s" => long_step(1e17, false);
         "step h = 1e17 s up to stopTime" => long_step(1e17, true);
+        "newmark: step h = 1e-300" => newmark_step(1e-300, false);
+        "newmark: step h = 5e-324" => newmark_step(5e-324, false);
+        "newmark: step h = 1e-200" => newmark_step(1e-200, false);
+        "newmark: step h = 1e300" => newmark_step(1e300, false);
+        "newmark, cushion: step h = 1e-300" => newmark_step(1e-300, true);
+        "newmark, cushion: step h = 5e-324" => newmark_step(5e-324, true);
+        "newmark, cushion: step h = 1e-200" => newmark_step(1e-200, true);
+        "newmark, cushion: step h = 1e300" => newmark_step(1e300, true);
+        "cushion bottomed: step h = 1e6 s, seat falling away" =>
+            bottomed_long_step(1e6, -2.0 * 9.80665);
         "step h = NaN" => bad_step(f64::NAN);
         "step h = inf" => bad_step(f64::INFINITY);
         "step h = -1e-3" => bad_step(-1e-3);
@@ -109,6 +120,13 @@ fn cases() -> Vec<Case> {
         "Model Exchange: a continuous state NaN" => states_case(f64::NAN, STATE_COUNT);
         "Model Exchange: continuous states 1e300" => states_case(1e300, STATE_COUNT);
         "Model Exchange: one continuous state too many" => states_case(0.0, STATE_COUNT + 1);
+        "Model Exchange: body states 1e305 at CompletedIntegratorStep" => diverged_body_states();
+        "Model Exchange: forward Euler at 1 ms is stopped within 5 steps" =>
+            forward_euler_diverges(false);
+        "Model Exchange: forward Euler at 1 ms on the cushion is stopped within 6 steps" =>
+            forward_euler_diverges(true);
+        "Model Exchange: forward Euler within its limit runs, airborne too" =>
+            forward_euler_within_limit();
         "Model Exchange: one continuous state too few" => states_case(0.0, STATE_COUNT - 1);
         "SetFMUState(NULL)" => null_fmu_state();
         "a truncated serialized FMU state" => bad_blob(Corruption::Truncate);
@@ -212,8 +230,17 @@ trait Version: Sized {
     fn to_continuous_time_mode(&self);
     fn set_time(&self, t: f64) -> u32;
     fn set_states(&self, x: &[f64]) -> u32;
+    /// The continuous states, asserting the call succeeds.
+    fn states(&self) -> Vec<f64>;
     /// The derivatives, asserting the call succeeds.
     fn derivatives(&self) -> Vec<f64>;
+    /// CompletedIntegratorStep; its status.
+    fn completed_step(&self) -> u32;
+    /// The event indicators, asserting the call succeeds.
+    fn event_indicators(&self) -> Vec<f64>;
+    /// Event Mode, event iteration until the regime settles, Continuous-Time Mode again,
+    /// asserting success.
+    fn handle_event(&self);
     /// A new FMU state, asserting success.
     fn get_state(&self) -> *mut c_void;
     fn set_state(&self, state: *mut c_void) -> u32;
@@ -395,6 +422,30 @@ impl Version for Fmu {
         assert_eq!(status, fmi2OK, "{:?}", self.errors());
         dx
     }
+    fn states(&self) -> Vec<f64> {
+        Fmu::states(self)
+    }
+    fn completed_step(&self) -> u32 {
+        let (mut event, mut terminate) = (fmi2True, fmi2True);
+        unsafe { fmi2CompletedIntegratorStep(self.c, fmi2True, &mut event, &mut terminate) }
+    }
+    fn event_indicators(&self) -> Vec<f64> {
+        let mut z = vec![f64::NAN; 3];
+        let status = unsafe { fmi2GetEventIndicators(self.c, z.as_mut_ptr(), z.len()) };
+        assert_eq!(status, fmi2OK, "{:?}", self.errors());
+        z
+    }
+    fn handle_event(&self) {
+        assert_eq!(unsafe { fmi2EnterEventMode(self.c) }, fmi2OK);
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2True,
+            ..Default::default()
+        };
+        while info.newDiscreteStatesNeeded == fmi2True {
+            assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, fmi2OK);
+        }
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, fmi2OK);
+    }
     fn get_state(&self) -> *mut c_void {
         Fmu::get_state(self)
     }
@@ -558,6 +609,46 @@ impl Version for Fmu3 {
             unsafe { fmi3GetContinuousStateDerivatives(self.instance, dx.as_mut_ptr(), dx.len()) };
         assert_eq!(status, fmi3OK, "{:?}", self.errors());
         dx
+    }
+    fn states(&self) -> Vec<f64> {
+        let mut x = vec![f64::NAN; STATE_COUNT];
+        let status = unsafe { fmi3GetContinuousStates(self.instance, x.as_mut_ptr(), x.len()) };
+        assert_eq!(status, fmi3OK, "{:?}", self.errors());
+        x
+    }
+    fn completed_step(&self) -> u32 {
+        let (mut event, mut terminate) = (true, true);
+        unsafe { fmi3CompletedIntegratorStep(self.instance, true, &mut event, &mut terminate) }
+    }
+    fn event_indicators(&self) -> Vec<f64> {
+        let mut z = vec![f64::NAN; 3];
+        let status = unsafe { fmi3GetEventIndicators(self.instance, z.as_mut_ptr(), z.len()) };
+        assert_eq!(status, fmi3OK, "{:?}", self.errors());
+        z
+    }
+    fn handle_event(&self) {
+        assert_eq!(unsafe { fmi3EnterEventMode(self.instance) }, fmi3OK);
+        let mut needed = true;
+        while needed {
+            let (mut terminate, mut nominals, mut values, mut defined) = (true, true, true, true);
+            let mut next = f64::NAN;
+            let status = unsafe {
+                fmi3UpdateDiscreteStates(
+                    self.instance,
+                    &mut needed,
+                    &mut terminate,
+                    &mut nominals,
+                    &mut values,
+                    &mut defined,
+                    &mut next,
+                )
+            };
+            assert_eq!(status, fmi3OK, "{:?}", self.errors());
+        }
+        assert_eq!(
+            unsafe { fmi3EnterContinuousTimeMode(self.instance) },
+            fmi3OK
+        );
     }
     fn get_state(&self) -> *mut c_void {
         let mut state = std::ptr::null_mut();
@@ -727,6 +818,66 @@ fn long_step<V: Version>(h: f64, stop_time: bool) -> Verdict {
         1e-6,
     )?;
     close("DRI", fmu.get_real("DRI"), a / 9.80665, 1e-6)
+}
+
+/// A Newmark step of a size far from any the solver can take (or takes on one step): every
+/// message logged is short and shows the step in its shortest form (`1e-300`, not 300 digits).
+fn newmark_step<V: Version>(h: f64, cushion: bool) -> Verdict {
+    let fmu = V::co_simulation();
+    assert_eq!(fmu.set_solver(2), OK);
+    assert_eq!(fmu.set_cushion(cushion), OK);
+    fmu.initialize();
+    assert_eq!(fmu.set_real("seat_acceleration", 50.0), OK);
+    let status = fmu.do_step(0.0, h);
+    let messages = fmu.messages();
+    let shortest = format!("{h:?}");
+    if status == OK {
+        return all_finite(&fmu, "after the step");
+    }
+    if messages.is_empty() {
+        return Err(format!("status {status} without a message"));
+    }
+    for (_, text) in &messages {
+        if text.len() >= 200 || !text.contains(&shortest) {
+            return Err(format!(
+                "a message of {} characters, which should be short and show h as {shortest}: \
+                 {text}",
+                text.len()
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A long step from a bottomed cushion (under gravity, its rest compression past a 1 mm
+/// bottom_out), with the seat acceleration `a` held: finite, or refused naming the regime the
+/// state was in.
+fn bottomed_long_step<V: Version>(h: f64, a: f64) -> Verdict {
+    let fmu = V::co_simulation();
+    assert_eq!(fmu.set_cushion(true), OK);
+    assert_eq!(fmu.set_flag("cushion.separation", true), OK);
+    assert_eq!(fmu.set_flag("cushion.bottoming", true), OK);
+    assert_eq!(fmu.set_real("cushion.bottom_out", 1e-3), OK);
+    assert_eq!(fmu.set_real("gravity", 9.80665), OK);
+    fmu.initialize();
+    let (compression, bottom_out) = (fmu.get_real("cushion.compression"), 1e-3);
+    if compression <= bottom_out {
+        return Err(format!(
+            "at rest the cushion is not bottomed ({compression} m)"
+        ));
+    }
+    assert_eq!(fmu.set_real("seat_acceleration", a), OK);
+    let status = fmu.do_step(0.0, h);
+    if status == OK {
+        return all_finite(&fmu, "after the step");
+    }
+    let errors = fmu.errors();
+    if !errors.iter().any(|e| e.contains("Bottomed")) {
+        return Err(format!(
+            "status {status}, not naming the regime it was in: {errors:?}"
+        ));
+    }
+    Ok(())
 }
 
 /// A step size that is no step: refused, naming it.
@@ -1086,6 +1237,165 @@ fn states_case<V: Version>(value: f64, n: usize) -> Verdict {
         None => Ok(()),
         Some(k) => Err(format!("derivative {k} is not finite under OK")),
     }
+}
+
+/// The body states of a diverged integration (near 1e305, the DRI states finite): refused at
+/// the accepted point, naming the body states, not the DRI's.
+fn diverged_body_states<V: Version>() -> Verdict {
+    let fmu = V::model_exchange();
+    fmu.to_continuous_time_mode();
+    let mut x = fmu.states();
+    for (k, xk) in x.iter_mut().enumerate().take(2 * BODY_COUNT) {
+        *xk = if k % 2 == 0 { 1e305 } else { -1e305 };
+    }
+    if fmu.set_states(&x) != OK {
+        return Err(format!("SetContinuousStates: {:?}", fmu.messages()));
+    }
+    let status = fmu.completed_step();
+    let messages = fmu.messages();
+    if status == OK {
+        return Err("a state near 1e305 m accepted under OK".into());
+    }
+    let blamed = messages.iter().any(|(_, text)| text.contains("DRI states"));
+    let body = BODY_NAMES
+        .iter()
+        .any(|b| messages.iter().any(|(_, text)| text.contains(b)));
+    if blamed || !body {
+        return Err(format!(
+            "status {status}, not naming the body states: {messages:?}"
+        ));
+    }
+    Ok(())
+}
+
+/// The model's stiffest rate (1/s) and forward Euler's longest stable step (s), from its
+/// Rayleigh modes: the undamped ω² are the eigenvalues of M^-1/2 K M^-1/2 (start values, rigid
+/// seat), each mode's ζ = α/(2ω) + βω/2, and its eigenvalues λ = −ζω ± ω√(ζ² − 1).
+fn rayleigh_limits() -> (f64, f64) {
+    use nalgebra::{DMatrix, SymmetricEigen};
+    let n = DISC_COUNT;
+    let m: Vec<f64> = (0..n).map(|i| start_of(&mass_name(i))).collect();
+    let k: Vec<f64> = DISC_NAMES
+        .iter()
+        .map(|d| start_of(&format!("{d}.k")))
+        .collect();
+    // Disc j joins body j and the one below (the seat for the last).
+    let mut stiffness = DMatrix::<f64>::zeros(n, n);
+    for j in 0..n {
+        stiffness[(j, j)] += k[j];
+        if j + 1 < n {
+            stiffness[(j + 1, j + 1)] += k[j];
+            stiffness[(j, j + 1)] -= k[j];
+            stiffness[(j + 1, j)] -= k[j];
+        }
+    }
+    let scaled: DMatrix<f64> =
+        DMatrix::from_fn(n, n, |r, c| stiffness[(r, c)] / (m[r] * m[c]).sqrt());
+    let (alpha, beta) = (start_of("alpha"), start_of("beta"));
+    let (mut rate, mut euler) = (0.0f64, f64::INFINITY);
+    for w2 in SymmetricEigen::new(scaled).eigenvalues.iter() {
+        let w = w2.sqrt();
+        let zeta = alpha / (2.0 * w) + beta * w / 2.0;
+        if zeta >= 1.0 {
+            let fastest = w * (zeta + (zeta * zeta - 1.0).sqrt());
+            let slowest = w * (zeta - (zeta * zeta - 1.0).sqrt());
+            rate = rate.max(fastest);
+            euler = euler.min(2.0 / fastest).min(2.0 / slowest);
+        } else {
+            rate = rate.max(w);
+            euler = euler.min(2.0 * zeta / w);
+        }
+    }
+    (rate, euler)
+}
+
+/// An importer's forward Euler at 1 ms (FMPy's default) under a held 10 g: the model's stiff
+/// modes make it diverge, and the FMU refuses an accepted point within 5 steps (6 on the
+/// cushion), naming the
+/// model's stiffest rate and the step an explicit method needs.
+fn forward_euler_diverges<V: Version>(cushion: bool) -> Verdict {
+    let fmu = V::model_exchange();
+    assert_eq!(fmu.set_cushion(cushion), OK);
+    fmu.to_continuous_time_mode();
+    assert_eq!(fmu.set_real("seat_acceleration", 98.0665), OK);
+    let h = 1e-3;
+    let refused = (1..=200).find_map(|step| {
+        let (x, d) = (fmu.states(), fmu.derivatives());
+        assert_eq!(fmu.set_time(step as f64 * h), OK);
+        let next: Vec<f64> = x.iter().zip(&d).map(|(x, d)| x + h * d).collect();
+        assert_eq!(fmu.set_states(&next), OK, "{:?}", fmu.messages());
+        let status = fmu.completed_step();
+        (status != OK).then_some((step, status))
+    });
+    let Some((step, status)) = refused else {
+        return Err("200 diverging forward Euler steps of 1 ms accepted under OK".into());
+    };
+    let messages = fmu.messages();
+    // On the cushion the pelvis moves too, and the first disc's kick is smaller.
+    let within = if cushion { 6 } else { 5 };
+    if step > within {
+        return Err(format!("refused only at step {step}: {messages:?}"));
+    }
+    if status != fmi2Discard {
+        return Err(format!("status {status}, not Discard: {messages:?}"));
+    }
+    let text = &messages.last().expect("a message").1;
+    let mut wanted = vec![
+        format!("{}CompletedIntegratorStep", V::PREFIX),
+        "diverged".into(),
+        "stiffest rate".into(),
+        "2/rate".into(),
+    ];
+    // The rigid seat's rate from its modes (the cushion's pelvis adds a mode of its own).
+    if !cushion {
+        let (rate, _) = rayleigh_limits();
+        wanted.extend([format!("{rate:.1e} 1/s"), format!("{:.1e} s", 2.0 / rate)]);
+    }
+    match wanted.iter().find(|w| !text.contains(w.as_str())) {
+        Some(w) => Err(format!("{w:?} not in {text}")),
+        None => Ok(()),
+    }
+}
+
+/// Forward Euler at a step inside its stability limit, through a 10 g push and then the seat
+/// falling away at 1.5 g on the cushion with separation (the occupant airborne, events handled
+/// at each indicator's sign change): no accepted point is refused.
+fn forward_euler_within_limit<V: Version>() -> Verdict {
+    let (_, euler) = rayleigh_limits();
+    let fmu = V::model_exchange();
+    assert_eq!(fmu.set_cushion(true), OK);
+    assert_eq!(fmu.set_flag("cushion.separation", true), OK);
+    assert_eq!(fmu.set_real("gravity", 9.80665), OK);
+    fmu.to_continuous_time_mode();
+    let h = 0.5 * euler;
+    let steps = (0.2 / h).ceil() as usize;
+    let mut z = fmu.event_indicators();
+    let mut airborne = false;
+    for step in 1..=steps {
+        let t = step as f64 * h;
+        let a = if t < 0.05 { 98.0665 } else { -1.5 * 9.80665 };
+        assert_eq!(fmu.set_real("seat_acceleration", a), OK);
+        let (x, d) = (fmu.states(), fmu.derivatives());
+        assert_eq!(fmu.set_time(t), OK);
+        let next: Vec<f64> = x.iter().zip(&d).map(|(x, d)| x + h * d).collect();
+        assert_eq!(fmu.set_states(&next), OK);
+        if fmu.completed_step() != OK {
+            return Err(format!(
+                "step {step} at {t} s refused: {:?}",
+                fmu.messages()
+            ));
+        }
+        let now = fmu.event_indicators();
+        if now.iter().zip(&z).any(|(a, b)| (*a > 0.0) != (*b > 0.0)) {
+            fmu.handle_event();
+        }
+        z = fmu.event_indicators();
+        airborne |= z[0] < 0.0;
+    }
+    if !airborne {
+        return Err("the occupant never left the cushion".into());
+    }
+    all_finite(&fmu, "at the end")
 }
 
 fn null_fmu_state<V: Version>() -> Verdict {

@@ -521,9 +521,12 @@ fn fmi2_a_chattering_step_is_discarded_and_shorter_steps_redo_it() {
     assert_eq!(messages.len(), 1, "{messages:?}");
     let reason = &messages[0];
     assert_eq!(reason.status, fmi2Discard, "{reason:?}");
+    // The function called, and only it.
+    assert!(
+        reason.text.starts_with("fmi2DoStep discarded: ") && !reason.text.contains("fmi3"),
+        "{reason:?}"
+    );
     for needle in [
-        "fmi2DoStep",
-        "discarded",
         &format!(
             "switches more than {} times",
             spine_ejection::contact::MAX_SWITCHES
@@ -648,6 +651,13 @@ fn fmi3_a_chattering_step_is_discarded_and_shorter_steps_go_on() {
     let messages = fmu.messages();
     assert_eq!(messages.len(), 1, "{messages:?}");
     assert_eq!(messages[0].status, fmi3Discard);
+    // The function called, and only it.
+    assert!(
+        messages[0].text.starts_with("fmi3DoStep discarded: ")
+            && !messages[0].text.contains("fmi2"),
+        "{:?}",
+        messages[0]
+    );
     assert!(
         messages[0].text.contains("switches more than 16 times")
             && messages[0].text.contains("take shorter steps"),

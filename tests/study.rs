@@ -468,4 +468,23 @@ fn refusals_print_numbers_in_their_shortest_form() {
     );
     let long = spec("runs = \"grid\"\n[factors]\ncritical_time = [1e300]\n").unwrap_err();
     assert!(!long.contains("0000000000"), "{long}");
+    // A value of the wrong kind is shown as written, not in TOML's 301 digits.
+    for (text, key) in [
+        ("runs = 1e300\n", "`runs`"),
+        ("runs = \"grid\"\nsolver = -1e300\n", "`solver`"),
+        (
+            "runs = \"grid\"\n[factors]\ncushion = [1e300]\n",
+            "`cushion`",
+        ),
+        (
+            "runs = \"monte-carlo\"\nsamples = 10\nseed = 1\n[factors]\nalpha = { uniform = [1e300, \"x\"] }\n",
+            "`alpha`",
+        ),
+    ] {
+        let message = spec(text).unwrap_err();
+        assert!(
+            message.contains(key) && message.contains("e300") && message.len() < 200,
+            "{message}"
+        );
+    }
 }

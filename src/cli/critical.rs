@@ -4,6 +4,7 @@ use std::fmt::Write as _;
 
 use spine_ejection::ejection::Ejection;
 
+use super::scenario::shortest;
 use super::table::Table;
 use super::{CliError, CliResult, CriticalTimeArgs};
 
@@ -88,22 +89,29 @@ pub fn run(args: &CriticalTimeArgs) -> CliResult<String> {
     writeln!(
         out,
         "  Z − ln(1 + Z) = bL, Z = bV·t_c, b = C_d ρ A / (2m) = {} × {} × {} / (2 × {}) = {:.6e} 1/m",
-        args.drag_coefficient, args.air_density, args.frontal_area, args.mass, grid.drag_constant
+        shortest(args.drag_coefficient),
+        shortest(args.air_density),
+        shortest(args.frontal_area),
+        shortest(args.mass),
+        grid.drag_constant
     )
     .unwrap();
     writeln!(
         out,
         "  (the paper gives no ejected mass m; {} kg is pilot, seat and equipment)\n",
-        args.mass
+        shortest(args.mass)
     )
     .unwrap();
     let mut table = Table::new(1 + grid.lengths.len());
     table.header(
-        std::iter::once("V (m/s)".to_string())
-            .chain(grid.lengths.iter().map(|l| format!("L = {l} m"))),
+        std::iter::once("V (m/s)".to_string()).chain(
+            grid.lengths
+                .iter()
+                .map(|l| format!("L = {} m", shortest(*l))),
+        ),
     );
     for (v, row) in grid.speeds.iter().zip(&grid.times) {
-        table.row(std::iter::once(format!("{v}")).chain(row.iter().map(|t| format!("{t:.6}"))));
+        table.row(std::iter::once(shortest(*v)).chain(row.iter().map(|t| format!("{t:.6}"))));
     }
     out.push_str(&table.render());
     Ok(out)

@@ -428,10 +428,19 @@ fn peak_of_pulse(pulse: &Pulse) -> (f64, f64) {
         )
 }
 
-/// A value to six significant digits in its shortest decimal form (`0.25`, `2`, `0.262894`).
+/// A value to six significant digits in its shortest round-trip form (`0.25`, `2`, `0.262894`,
+/// `1e300` rather than 301 digits).
 pub fn fmt_g(v: f64) -> String {
-    let rounded: f64 = format!("{v:.5e}").parse().unwrap_or(v);
-    format!("{rounded}")
+    shortest(format!("{v:.5e}").parse().unwrap_or(v))
+}
+
+/// A value in its shortest round-trip form, without a trailing `.0` (`2`, `0.25`, `1e300`).
+pub fn shortest(v: f64) -> String {
+    let text = format!("{v:?}");
+    match text.strip_suffix(".0") {
+        Some(whole) => whole.to_owned(),
+        None => text,
+    }
 }
 
 /// A whole number of samples: digits while exact, else the shortest round-trip form (`1e304`).

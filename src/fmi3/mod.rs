@@ -886,13 +886,13 @@ on_instance! {
         if enterEventMode.is_null() || terminateSimulation.is_null() {
             return Err("enterEventMode or terminateSimulation is NULL".into());
         }
-        let (event, terminate) = inst.completed_integrator_step()?;
+        let (status, event, terminate) = inst.completed_integrator_step()?;
         // SAFETY: both out-pointers were checked non-NULL above, and by the FMI contract each is
         // valid for writing one Boolean.
         unsafe { write(enterEventMode, event, "enterEventMode") }?;
         // SAFETY: as for `enterEventMode`: checked non-NULL above, valid by the FMI contract.
         unsafe { write(terminateSimulation, terminate, "terminateSimulation") }?;
-        Ok(Status::Ok)
+        Ok(status)
     }
 }
 

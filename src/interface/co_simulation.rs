@@ -105,10 +105,14 @@ impl<S: LogSink> Instance<S> {
             // 4.2.1: fmi2Discard / fmi3Discard for a step not taken). FMI 2.0 then is in its
             // stepFailed state, from which an FMU state may be restored.
             if let Some(reason) = super::events::discarded_step(&e) {
+                let function = match S::VERSION {
+                    FmiVersion::Fmi2 => "fmi2DoStep",
+                    FmiVersion::Fmi3 => "fmi3DoStep",
+                };
                 self.logger.log(
                     Status::Discard,
                     super::logger::CATEGORY_ERROR,
-                    &format!("fmi2DoStep/fmi3DoStep discarded: {reason}"),
+                    &format!("{function} discarded: {reason}"),
                 );
                 if S::VERSION == FmiVersion::Fmi2 {
                     self.phase = Phase::StepFailed;

@@ -3,6 +3,8 @@
 //! derivatives (and Co-Simulation's output derivatives) from the model's linear structure.
 
 use crate::dri::{dri_derivative, hermite_peak};
+use crate::levels::DISC_NAMES;
+use crate::model::ExplicitLimit;
 use crate::outputs::{Outputs, Quantity, injury_probability_slope};
 use crate::risk::RiskPeak;
 use crate::simulation::State;
@@ -10,9 +12,26 @@ use crate::simulation::State;
 use super::description::NUMBER_OF_EVENT_INDICATORS;
 use super::events;
 use super::instance::{Instance, require_finite, state_name, variable_name};
+use super::logger::CATEGORY_ERROR;
 use super::phase::{Call, Phase};
 use super::variables::{Binding, Kind, STATE_COUNT, STATE_VECTOR, StateVariable, lookup};
-use super::{CallError, CallResult, LogSink, Status};
+use super::{CallError, CallResult, FmiVersion, LogSink, Status};
+
+/// `x` to three significant digits, in its shortest round-trip form (`1710.0`, `0.0244`).
+fn three_digits(x: f64) -> String {
+    let rounded: f64 = format!("{x:.2e}").parse().unwrap_or(x);
+    format!("{rounded:?}")
+}
+
+/// The body state of largest magnitude (the one that makes a state unusable), with its value.
+fn largest_body_state(state: &State) -> (&'static str, f64) {
+    let slots = (0..state.x.len())
+        .map(|i| (StateVariable::X(i).slot(), state.x[i]))
+        .chain((0..state.v.len()).map(|i| (StateVariable::V(i).slot(), state.v[i])));
+    slots
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .map_or(("?", f64::NAN), |(slot, value)| (state_name(slot), value))
+}
 
 impl<S: LogSink> Instance<S> {
     /// The continuous state vector now (the Pelvis states are 0 with the rigid seat).
@@ -75,9 +94,23 @@ impl<S: LogSink> Instance<S> {
         }
         if peak > state.dri_max || risen {
             state.dri_max = state.dri_max.max(peak);
-            sim.set_state(state.clone()).map_err(|_| {
-                format!("DRI_max would become {peak:?}: the DRI states are not usable")
-            })?;
+            let refused = |_| {
+                if peak.is_finite() {
+                    let (name, value) = largest_body_state(&state);
+                    format!(
+                        "risk_max would become {:?}: the body states are not usable ({name} = \
+                         {value:?})",
+                        state.risk_max
+                    )
+                } else {
+                    format!(
+                        "DRI_max would become {peak:?}: the DRI states are not usable (DRI.x = \
+                         {:?}, DRI.v = {:?})",
+                        state.dri[0], state.dri[1]
+                    )
+                }
+            };
+            sim.set_state(state.clone()).map_err(refused)?;
         }
         self.dri_commit = (state.time, state.dri);
         self.outputs_fresh = false;
@@ -151,13 +184,71 @@ impl<S: LogSink> Instance<S> {
         Ok(Status::Ok)
     }
 
-    /// fmi2CompletedIntegratorStep: the step is accepted; returns (enterEventMode,
-    /// terminateSimulation), both false.
-    pub(crate) fn completed_integrator_step(&mut self) -> Result<(bool, bool), CallError> {
+    /// fmi2CompletedIntegratorStep: the step is accepted; returns the status and
+    /// (enterEventMode, terminateSimulation), both false.
+    ///
+    /// A state no motion of a spine reaches (a disc compressed, stretched or moving past
+    /// [`crate::model::SpineModel::compression_bounds`]) is the importer's integration diverging, typically an
+    /// explicit method at a step longer than the model's stiff modes allow. The step is then
+    /// refused with Discard, the state left as it was set, naming the disc, the model's
+    /// stiffest rate and the step an explicit method needs: FMI 2.0 section 2.1.3 (fmi2Discard,
+    /// for Model Exchange: "perform a smaller step size and evaluate the model equations
+    /// again ... because a function is outside of its domain"; if the importer cannot, "the
+    /// simulation has to be terminated") and FMI 3.0 section 2.2.4 (fmi3Discard: "signal
+    /// numerical problems during model evaluation forcing smaller step sizes"; an importer
+    /// that does not try again must treat it as fmi3Error). The check is made on accepted
+    /// points only: the trial stages of an adaptive method may pass through such states and be
+    /// rejected by its error control.
+    pub(crate) fn completed_integrator_step(&mut self) -> Result<(Status, bool, bool), CallError> {
         self.require_interface(true)?;
         self.require(Call::CompletedIntegratorStep)?;
+        if let Some(reason) = self.diverged()? {
+            let function = match S::VERSION {
+                FmiVersion::Fmi2 => "fmi2CompletedIntegratorStep",
+                FmiVersion::Fmi3 => "fmi3CompletedIntegratorStep",
+            };
+            self.logger.log(
+                Status::Discard,
+                CATEGORY_ERROR,
+                &format!("{function} discarded: {reason}"),
+            );
+            return Ok((Status::Discard, false, false));
+        }
         self.commit_dri()?;
-        Ok((false, false))
+        Ok((Status::Ok, false, false))
+    }
+
+    /// Why the current state is that of a diverged integration, if it is (see
+    /// [`Self::completed_integrator_step`]).
+    fn diverged(&mut self) -> Result<Option<String>, String> {
+        let sim = self.ensure_simulation()?;
+        let model = sim.model();
+        let state = sim.state();
+        let Some(past) = model.disc_past_bound(&state.x, &state.v) else {
+            return Ok(None);
+        };
+        let (quantity, unit) = if past.rate {
+            ("compression rate", "m/s")
+        } else {
+            ("compression", "m")
+        };
+        let ExplicitLimit { rate, euler_step } = model.explicit_limit();
+        let euler = if euler_step > 0.0 {
+            format!("forward Euler is stable only below {euler_step:.1e} s")
+        } else {
+            "forward Euler is stable at no step, a mode being undamped".to_owned()
+        };
+        Ok(Some(format!(
+            "the {quantity} of {} is {} {unit}, past the {} {unit} no motion of a spine \
+             reaches: the importer's integration has diverged. The model's stiffest rate is \
+             {rate:.1e} 1/s (the largest eigenvalue of its state matrix); an explicit method \
+             needs steps of about 2/rate = {:.1e} s or shorter ({euler}); take shorter steps \
+             or use a stiff (implicit) solver such as CVode's BDF",
+            DISC_NAMES[past.disc],
+            three_digits(past.value),
+            three_digits(past.bound),
+            2.0 / rate
+        )))
     }
 
     /// FMI 2.0: in Event Mode and Continuous-Time Mode (the table of FMI 2.0 section 3.2.3,

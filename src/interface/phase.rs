@@ -228,13 +228,19 @@ pub(crate) fn check(
         Ok(())
     } else {
         Err(CallError::NotAllowed(not_allowed(
-            version, phase, failure, mask,
+            version, phase, failure, call, mask,
         )))
     }
 }
 
 #[cold]
-fn not_allowed(version: FmiVersion, phase: Phase, failure: Option<&str>, mask: Mask) -> String {
+fn not_allowed(
+    version: FmiVersion,
+    phase: Phase,
+    failure: Option<&str>,
+    call: Call,
+    mask: Mask,
+) -> String {
     let mut names: Vec<&str> = Vec::new();
     let allowed = ALL.iter().filter(|&&p| mask.contains(p));
     for name in allowed.filter_map(|&p| state_name(version, p)) {
@@ -242,25 +248,43 @@ fn not_allowed(version: FmiVersion, phase: Phase, failure: Option<&str>, mask: M
             names.push(name);
         }
     }
-    let allowed = names.join(", ");
+    // Where it may be called, apart from the state the instance is in: never read as "allowed
+    // now".
+    let only = format!("it is allowed only in {}", names.join(", "));
+    let terminate = matches!(
+        call,
+        Call::TerminateModelExchange | Call::TerminateCoSimulation
+    );
     match (failure, version) {
-        // FMI 3.0 has no Error state: the instance is Terminated because of the error, so
-        // say so and name it rather than only "not allowed in state Terminated".
-        (Some(first), FmiVersion::Fmi3) if phase == after_error(version) => {
+        // FMI 3.0 has no Error state: an fmi3Error puts the instance in Terminated (FMI 3.0
+        // section 2.3.1, super state FMU State Settable). fmi3Terminate belongs to the super
+        // state Initialized (section 2.3.4), not to Terminated (section 2.3.8), so a call there
+        // is refused with fmi3Error, as section 2.2.4 requires for a call the state machine does
+        // not allow and as Reference-FMUs' MASK_fmi3Terminate does; the run is over already.
+        (Some(first), FmiVersion::Fmi3) if phase == after_error(version) && terminate => {
             format!(
-                "not allowed: the instance is terminated because of an earlier error \
-                 ({first}); fmi3Reset or a restored FMU state starts again (allowed in \
-                 [{allowed}])"
+                "not needed: the instance is terminated because of an earlier error ({first}), \
+                 in state Terminated, where fmi3Terminate is not allowed ({only}); fmi3Reset, \
+                 fmi3SetFMUState or fmi3FreeInstance go on from here"
             )
         }
+        (Some(first), FmiVersion::Fmi3) if phase == after_error(version) => {
+            format!(
+                "not allowed in state Terminated: the instance is terminated because of an \
+                 earlier error ({first}); {only}; fmi3Reset or a restored FMU state starts \
+                 again"
+            )
+        }
+        // FMI 2.0's Error state allows no fmi2Terminate (the tables of sections 3.2.3 and
+        // 4.2.4; Reference-FMUs' MASK_fmi2Terminate).
         (Some(first), FmiVersion::Fmi2) if phase == after_error(version) => {
             format!(
                 "not allowed in state Error, entered because of an earlier error ({first}); \
-                 fmi2Reset or a restored FMU state starts again (allowed in [{allowed}])"
+                 {only}; fmi2Reset or a restored FMU state starts again"
             )
         }
         _ => format!(
-            "not allowed in state {} (allowed in [{allowed}])",
+            "not allowed in state {}; {only}",
             state_name(version, phase).unwrap_or("Error"),
         ),
     }

@@ -360,7 +360,7 @@ impl Spec {
             Some((v, _)) => {
                 return Err(refuse(
                     "runs",
-                    format!("must be \"grid\" or \"monte-carlo\", got {v}"),
+                    format!("must be \"grid\" or \"monte-carlo\", got {}", shown(v)),
                 ));
             }
             None => return Err(refuse("runs", "missing: \"grid\" or \"monte-carlo\"")),
@@ -393,7 +393,7 @@ impl Spec {
                 _ => {
                     return Err(refuse(
                         "solver",
-                        format!("must be \"exact\" or \"newmark\", got {v}"),
+                        format!("must be \"exact\" or \"newmark\", got {}", shown(v)),
                     ));
                 }
             },
@@ -401,7 +401,12 @@ impl Spec {
         let subject = match table.get("subject") {
             None => None,
             Some(Value::String(s)) => Some(base.join(s)),
-            Some(v) => return Err(refuse("subject", format!("must be a file path, got {v}"))),
+            Some(v) => {
+                return Err(refuse(
+                    "subject",
+                    format!("must be a file path, got {}", shown(v)),
+                ));
+            }
         };
         let subject_mass = number(table, "subject_mass")?;
         if let Some(m) = subject_mass {
@@ -434,7 +439,12 @@ impl Spec {
                     spec.factors.push(factor);
                 }
             }
-            Some(v) => return Err(refuse("factors", format!("must be a table, got {v}"))),
+            Some(v) => {
+                return Err(refuse(
+                    "factors",
+                    format!("must be a table, got {}", shown(v)),
+                ));
+            }
             None => {}
         }
         spec.check_combinations()?;
@@ -511,18 +521,24 @@ impl Spec {
         match key.kind() {
             Kind::Bool => match v {
                 Value::Boolean(b) => Ok(Level::Bool(*b)),
-                _ => Err(refuse(name, format!("must be true or false, got {v}"))),
+                _ => Err(refuse(
+                    name,
+                    format!("must be true or false, got {}", shown(v)),
+                )),
             },
             Kind::File => match v {
                 Value::String(s) => {
                     self.pulse_files.push(base.join(s));
                     Ok(Level::File(self.pulse_files.len() - 1))
                 }
-                _ => Err(refuse(name, format!("must be a file path, got {v}"))),
+                _ => Err(refuse(
+                    name,
+                    format!("must be a file path, got {}", shown(v)),
+                )),
             },
             Kind::Number => {
                 let x = as_number(v)
-                    .ok_or_else(|| refuse(name, format!("must be a number, got {v}")))?;
+                    .ok_or_else(|| refuse(name, format!("must be a number, got {}", shown(v))))?;
                 if key == Key::OccupantPercentile {
                     if !PERCENTILES.iter().any(|p| p.percentile == x) {
                         return Err(refuse(
@@ -559,7 +575,7 @@ impl Spec {
             .ok_or_else(|| {
                 refuse(
                     name,
-                    format!("{kind} takes two finite numbers, got {params}"),
+                    format!("{kind} takes two finite numbers, got {}", shown(params)),
                 )
             })?;
         let range = key.range();
@@ -805,6 +821,25 @@ fn flatten<'a>(table: &'a Table, prefix: &str, out: &mut Vec<(String, &'a Value)
     }
 }
 
+/// A spec value as a message shows it: numbers in their shortest round-trip form (`1e300`, where
+/// TOML's own writer gives 301 digits), arrays and tables element by element, the rest as TOML.
+fn shown(v: &Value) -> String {
+    let join = |items: Vec<String>| items.join(", ");
+    match v {
+        Value::Float(x) => format!("{x:?}"),
+        Value::Array(a) => format!("[{}]", join(a.iter().map(shown).collect())),
+        Value::Table(t) => format!(
+            "{{ {} }}",
+            join(
+                t.iter()
+                    .map(|(k, v)| format!("{k} = {}", shown(v)))
+                    .collect()
+            )
+        ),
+        other => other.to_string(),
+    }
+}
+
 fn as_number(v: &Value) -> Option<f64> {
     match v {
         Value::Float(x) => Some(*x),
@@ -816,7 +851,9 @@ fn as_number(v: &Value) -> Option<f64> {
 fn number(table: &Table, key: &str) -> Result<Option<f64>, Error> {
     table
         .get(key)
-        .map(|v| as_number(v).ok_or_else(|| refuse(key, format!("must be a number, got {v}"))))
+        .map(|v| {
+            as_number(v).ok_or_else(|| refuse(key, format!("must be a number, got {}", shown(v))))
+        })
         .transpose()
 }
 
@@ -827,7 +864,10 @@ fn integer(table: &Table, key: &str) -> Result<Option<i64>, Error> {
             Value::Integer(i) => Ok(*i),
             // JSON from Python may carry 1000.0 for 1000.
             Value::Float(x) if x.fract() == 0.0 && x.abs() < 9e15 => Ok(*x as i64),
-            _ => Err(refuse(key, format!("must be a whole number, got {v}"))),
+            _ => Err(refuse(
+                key,
+                format!("must be a whole number, got {}", shown(v)),
+            )),
         })
         .transpose()
 }
