@@ -433,10 +433,11 @@ impl SpineModel {
         (0..DISC_COUNT).find_map(|j| {
             let (compression, rate) = (difference(x, j), difference(v, j));
             let (most, fastest) = self.compression_bounds(j);
+            // A NaN is past every bound.
             let past = |value: f64, bound: f64, rate: bool| {
-                let disc = j;
-                (!(value.abs() <= bound)).then_some(PastBound {
-                    disc,
+                let within = value.abs() <= bound;
+                (!within).then_some(PastBound {
+                    disc: j,
                     value,
                     bound,
                     rate,
