@@ -93,7 +93,7 @@ use crate::lti::{SELF_CHECK_TOLERANCE, StepCache};
 use crate::model::{Cushion, SpineModel};
 // The law's options are the model's ([`crate::ModelOptions::contact`]); named here as well.
 pub use crate::model::{Bottoming, ContactLaw};
-use crate::{Chattering, Error};
+use crate::{Chattering, Error, StepTooLong};
 
 /// Most switches located inside one step; a step that needs more is refused.
 pub const MAX_SWITCHES: usize = 16;
@@ -104,6 +104,11 @@ pub const MAX_SWITCHES: usize = 16;
 /// dyadic pieces of at most this length, so that a step of 1 s finds the switches that steps
 /// of 1 ms do. 1 ms is well under the 50 ms below which steps were seen to agree.
 pub const MAX_SCREENED_PIECE: f64 = 1e-3;
+
+/// Most pieces one step is screened in: a longer step (over 262 s of 1 ms pieces, 34 s on a
+/// rigid bottoming pan) is refused with [`Error::StepTooLong`], so that every step is bounded
+/// work (some 10⁵ products of the state by a propagator).
+pub const MAX_SCREENED_PIECES: u64 = 1 << 18;
 
 /// Deepest dyadic level: a step of 2⁴⁰ finest cells.
 pub const MAX_DEPTH: u32 = 40;
@@ -180,6 +185,15 @@ pub enum Regime {
 }
 
 impl Regime {
+    /// The regime's name, as its messages give it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::Airborne => "Airborne",
+            Regime::Contact => "Contact",
+            Regime::Bottomed => "Bottomed",
+        }
+    }
+
     fn index(self) -> usize {
         match self {
             Regime::Airborne => 0,
@@ -532,6 +546,11 @@ impl ContactIntegrator {
     /// contact's fastest motion.
     pub fn fastest_span(&self) -> f64 {
         self.fastest_span
+    }
+
+    /// The longest step taken (s): [`MAX_SCREENED_PIECES`] of the longest piece screened whole.
+    pub fn longest_step(&self) -> f64 {
+        MAX_SCREENED_PIECES as f64 * self.screened_piece
     }
 
     /// How many step sizes have their propagators cached, in the regime that has the most.
@@ -977,6 +996,15 @@ impl ContactIntegrator {
         // with the state is replaced by it); a failure names it, not only the regime whose
         // propagator failed further into the step.
         let from = self.regime_at(x, v);
+        if h > self.longest_step() {
+            return Err(Error::StepTooLong(StepTooLong {
+                step: h,
+                regime: from.name(),
+                piece: self.screened_piece,
+                pieces: MAX_SCREENED_PIECES,
+                longest: self.longest_step(),
+            }));
+        }
         let [mut z, mut next] =
             std::mem::replace(&mut self.scratch, [DVector::zeros(0), DVector::zeros(0)]);
         let result = self.step(x, v, regime, h, u_start, u_end, &mut z, &mut next);

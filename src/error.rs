@@ -37,6 +37,11 @@ pub enum Error {
     /// for it rather than failed.
     #[error("numerical failure: {0}")]
     Chattering(Chattering),
+    /// A contact step longer than the contact integrator screens in bounded work
+    /// ([`crate::contact::ContactIntegrator::longest_step`]). Refused at once with the state
+    /// unchanged; a Co-Simulation step is discarded for it rather than failed.
+    #[error("invalid input: {0}")]
+    StepTooLong(StepTooLong),
     /// A file that cannot be read or written; the message names it.
     #[error("{0}")]
     Io(String),
@@ -56,6 +61,27 @@ pub struct Chattering {
     pub step: f64,
     /// How far into the step (s) the switch past the last one allowed was found.
     pub at: f64,
+}
+
+/// A contact step too long to screen for switches in bounded work: how long it was and the
+/// longest step that is taken.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error(
+    "a step of {step:?} s from the {regime} regime is too long for the contact cushion (its \
+     switches are screened in pieces of at most {piece:?} s, at most {pieces} of them); take \
+     steps of at most {longest:?} s"
+)]
+pub struct StepTooLong {
+    /// The step's length (s).
+    pub step: f64,
+    /// The regime the step starts from.
+    pub regime: &'static str,
+    /// The longest piece screened whole (s).
+    pub piece: f64,
+    /// The most pieces one step is screened in.
+    pub pieces: u64,
+    /// The longest step taken (s).
+    pub longest: f64,
 }
 
 #[cfg(test)]

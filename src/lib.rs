@@ -60,7 +60,7 @@ pub mod study;
 pub mod subject;
 pub mod tridiagonal;
 
-pub use error::{Chattering, Error};
+pub use error::{Chattering, Error, StepTooLong};
 pub use model::{Cushion, ModelOptions, SpineModel};
 pub use outputs::{Outputs, Quantity};
 pub use parameter::Parameter;

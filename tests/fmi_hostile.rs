@@ -850,8 +850,8 @@ fn newmark_step<V: Version>(h: f64, cushion: bool) -> Verdict {
 }
 
 /// A long step from a bottomed cushion (under gravity, its rest compression past a 1 mm
-/// bottom_out), with the seat acceleration `a` held: finite, or refused naming the regime the
-/// state was in.
+/// bottom_out), with the seat acceleration `a` held: finite, or discarded or refused naming
+/// the regime the state was in.
 fn bottomed_long_step<V: Version>(h: f64, a: f64) -> Verdict {
     let fmu = V::co_simulation();
     assert_eq!(fmu.set_cushion(true), OK);
@@ -871,10 +871,17 @@ fn bottomed_long_step<V: Version>(h: f64, a: f64) -> Verdict {
     if status == OK {
         return all_finite(&fmu, "after the step");
     }
-    let errors = fmu.errors();
-    if !errors.iter().any(|e| e.contains("Bottomed")) {
+    // Discarded (status 2 in both versions: the step too long to screen, the state unchanged)
+    // or failed, logged with that status and naming the regime.
+    let logged: Vec<String> = fmu
+        .messages()
+        .into_iter()
+        .filter(|(s, _)| *s == status)
+        .map(|(_, text)| text)
+        .collect();
+    if !logged.iter().any(|e| e.contains("Bottomed")) {
         return Err(format!(
-            "status {status}, not naming the regime it was in: {errors:?}"
+            "status {status}, not naming the regime it was in: {logged:?}"
         ));
     }
     Ok(())

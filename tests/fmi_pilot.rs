@@ -1386,3 +1386,59 @@ fn fmi3_steps_of_1_and_10_ms_on_a_rigid_pan_follow_steps_of_10_us() {
         assert!(miss < 1e-6, "h = {h}: {name} off by {miss:e} of its peak");
     }
 }
+
+/// The outside reproducer's cushion, resting bottomed out: 1 mm down under gravity.
+const RESTING_BOTTOMED: [(&str, Value); 5] = [
+    ("cushion", Value::Boolean(true)),
+    ("cushion.separation", Value::Boolean(true)),
+    ("cushion.bottoming", Value::Boolean(true)),
+    ("cushion.bottom_out", Value::Real(0.001)),
+    ("gravity", Value::Real(9.80665)),
+];
+
+/// A step of 10⁶ s from a state resting bottomed out ran without end (some 10⁹ screened
+/// pieces). Both FMUs discard it at once naming the function, the regime and the longest step
+/// taken; the instance goes on with a step of 1 ms (in FMI 2.0 from a restored state).
+#[test]
+fn fmi2_a_step_too_long_for_the_contact_is_discarded_at_once() {
+    let fmu = Fmu::new(true);
+    apply_fmi2(&fmu, &RESTING_BOTTOMED);
+    fmu.initialize();
+    let state = fmu.get_state();
+    fmu.clear_messages();
+    assert_eq!(fmu.do_step(0.0, 1e6), fmi2Discard, "{:?}", fmu.messages());
+    let messages = fmu.messages();
+    let reason = messages.iter().find(|m| m.status == fmi2Discard).unwrap();
+    for needle in [
+        "fmi2DoStep",
+        "Bottomed",
+        "too long for the contact cushion",
+        "at most",
+    ] {
+        assert!(reason.text.contains(needle), "{needle}: {reason:?}");
+    }
+    // FMI 2.0 section 4.2.3: after a discarded step the master restores a state to go on.
+    assert_eq!(fmu.set_state(state), fmi2OK, "{:?}", fmu.errors());
+    assert_eq!(fmu.do_step(0.0, 1e-3), fmi2OK, "{:?}", fmu.errors());
+    fmu.free_state(state);
+}
+
+#[test]
+fn fmi3_a_step_too_long_for_the_contact_is_discarded_at_once() {
+    let fmu = Fmu3::new(false);
+    apply_fmi3(&fmu, &RESTING_BOTTOMED);
+    fmu.initialize();
+    let (status, _) = fmu.step(0.0, 1e6);
+    assert_eq!(status, fmi3Discard, "{:?}", fmu.messages());
+    let messages = fmu.messages();
+    let reason = messages.iter().find(|m| m.status == fmi3Discard).unwrap();
+    for needle in [
+        "fmi3DoStep",
+        "Bottomed",
+        "too long for the contact cushion",
+        "at most",
+    ] {
+        assert!(reason.text.contains(needle), "{needle}: {reason:?}");
+    }
+    assert_eq!(fmu.step(0.0, 1e-3).0, fmi3OK, "{:?}", fmu.errors());
+}

@@ -7,7 +7,9 @@
 use std::time::Instant;
 
 use nalgebra::{DMatrix, DVector};
-use spine_ejection::contact::{Bottoming, ContactIntegrator, ContactLaw, MAX_SWITCHES, Regime};
+use spine_ejection::contact::{
+    Bottoming, ContactIntegrator, ContactLaw, MAX_SCREENED_PIECES, MAX_SWITCHES, Regime,
+};
 use spine_ejection::{Cushion, ModelOptions, Simulation, Solver, SpineModel, Subject};
 
 const G: f64 = 9.81;
@@ -864,4 +866,41 @@ fn held_input_steps_of_every_length_agree_over_the_whole_bottoming_range() {
         }
     }
     assert!(worst.0 < 1e-6, "{}", worst.1);
+}
+
+/// Issue 22 (found by the message tests): a step of 10⁶ s from a state resting bottomed out
+/// ran without end, screening some 10⁹ pieces of at most 1 ms. Every step length is refused
+/// that needs more than `MAX_SCREENED_PIECES` of them, at once, naming the longest step that
+/// is taken, with the state and regime unchanged; and that step itself is taken.
+#[test]
+fn a_step_too_long_to_screen_is_refused_at_once() {
+    let model = model(Cushion::VAN_TOEN_MEAN);
+    let law = ContactLaw {
+        separation: true,
+        bottoming: Some(Bottoming {
+            bottom_out: 1e-3,
+            stiffness: PLACEHOLDER_K_BOTTOM,
+        }),
+    };
+    let mut integrator = ContactIntegrator::new(&model, law).unwrap();
+    let (mut x, mut v, mut regime) = integrator.initial_state().unwrap();
+    assert_eq!(regime, Regime::Bottomed);
+    let (x0, v0) = (x.clone(), v.clone());
+    let longest = integrator.longest_step();
+    for h in [1e6, 1e3, 2.0 * longest] {
+        let error = integrator
+            .advance(&mut x, &mut v, &mut regime, h, G, G)
+            .unwrap_err();
+        let message = error.to_string();
+        assert!(
+            message.contains("too long for the contact cushion")
+                && message.contains(&format!("{longest:?} s")),
+            "{message}"
+        );
+        assert_eq!((&x, &v, regime), (&x0, &v0, Regime::Bottomed));
+    }
+    integrator
+        .advance(&mut x, &mut v, &mut regime, longest, G, G)
+        .unwrap();
+    assert!(MAX_SCREENED_PIECES as f64 * integrator.fastest_span().min(1e-3) >= longest);
 }

@@ -141,11 +141,13 @@ pub(crate) fn correct_acceleration(
 }
 
 /// The reason a Co-Simulation step is discarded rather than failed: the contact switched more
-/// often inside it than [`contact::MAX_SWITCHES`] (the contact integrator leaves the state as
-/// it was).
+/// often inside it than [`contact::MAX_SWITCHES`], or the step is longer than the contact
+/// screens in bounded work ([`contact::ContactIntegrator::longest_step`]). Either way the
+/// contact integrator leaves the state as it was, and shorter steps go on.
 pub(crate) fn discarded_step(error: &Error) -> Option<String> {
     match error {
         Error::Chattering(chattering) => Some(chattering.to_string()),
+        Error::StepTooLong(too_long) => Some(too_long.to_string()),
         _ => None,
     }
 }
