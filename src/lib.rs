@@ -34,6 +34,7 @@ pub mod fmi2;
 #[deny(clippy::undocumented_unsafe_blocks)]
 pub mod fmi3;
 pub mod fracture;
+pub mod frequency;
 pub mod hermite;
 // Parts of the interface layer (its phase tables, the logger's categories) serve the FMI front
 // ends only; without them (the Python extension's build) they are unused, not dead.

@@ -1,14 +1,15 @@
-//! `critical-time`, `modes`, `subject` and `plots`, run through the binary.
+//! `critical-time`, `modes`, `frequency-response`, `subject` and `plots`, run through the binary.
 
 mod cli_support;
 
-use cli_support::{scratch, stdout_of};
+use cli_support::{run, scratch, stdout_of};
 
 use std::path::Path;
 
 use spine_ejection::ejection::{self, Ejection};
+use spine_ejection::frequency::{self, phase_degrees};
 use spine_ejection::subject::{BODY_NAMES, DISC_NAMES};
-use spine_ejection::{SpineModel, Subject};
+use spine_ejection::{Cushion, ModelOptions, SpineModel, Subject};
 
 /// Rows of a table whose first cell is a number: (first cell, the other cells).
 fn numeric_rows(text: &str) -> Vec<(f64, Vec<f64>)> {
@@ -143,6 +144,122 @@ fn modes_match_the_library() {
     let rows = numeric_rows(&text);
     assert_eq!(rows.len(), 26);
     assert!(rows[0].1[0] < modes.frequencies_hz[0]);
+}
+
+#[test]
+fn frequency_response_table_matches_the_library() {
+    let text = stdout_of(&["frequency-response"]);
+    let rows = numeric_rows(&text);
+    // 0.5 to 30 Hz every 0.5 Hz.
+    assert_eq!(rows.len(), 60);
+    let model = SpineModel::paper();
+    for (k, (f, cells)) in rows.iter().enumerate() {
+        assert_eq!(*f, 0.5 * (k + 1) as f64);
+        let r = frequency::response(&model, *f).unwrap();
+        let printed = [
+            (cells[0], r.apparent_mass.norm(), 0.5e-3),
+            (cells[1], phase_degrees(r.apparent_mass), 0.5e-2),
+            (cells[2], r.apparent_mass.norm() / 47.248, 0.5e-4),
+            (cells[3], r.transmissibility.norm(), 0.5e-4),
+            (cells[4], phase_degrees(r.transmissibility), 0.5e-2),
+        ];
+        for (column, (shown, exact, half_unit)) in printed.into_iter().enumerate() {
+            assert!(
+                (shown - exact).abs() <= half_unit * 1.01,
+                "{f} Hz, column {column}: {shown} vs {exact}"
+            );
+        }
+    }
+    assert!(text.contains("M(0) = 47.248 kg"), "{text}");
+
+    // With the cushion the pelvis moves on the tissue and the resonance comes down.
+    let text = stdout_of(&[
+        "frequency-response",
+        "--cushion",
+        "--points",
+        "5",
+        "--to",
+        "20",
+    ]);
+    let rows = numeric_rows(&text);
+    let cushioned = SpineModel::new(
+        Subject::paper(),
+        ModelOptions::new(Some(Cushion::VAN_TOEN_MEAN), 0.0),
+    )
+    .unwrap();
+    let expected = frequency::log_spaced(0.5, 20.0, 5).unwrap();
+    assert_eq!(rows.len(), 5);
+    for ((f, cells), f_expected) in rows.iter().zip(&expected) {
+        assert!((f - f_expected).abs() <= 0.5e-4, "{f} vs {f_expected}");
+        let r = frequency::response(&cushioned, *f_expected).unwrap();
+        assert!((cells[0] - r.apparent_mass.norm()).abs() <= 0.5e-3 * 1.01);
+    }
+}
+
+#[test]
+fn frequency_response_writes_csv_and_figure() {
+    let csv = scratch("cli_subcommands", "frequency.csv");
+    let svg = scratch("cli_subcommands", "frequency.svg");
+    let (csv_arg, svg_arg) = (csv.to_str().unwrap(), svg.to_str().unwrap());
+    stdout_of(&[
+        "frequency-response",
+        "--from",
+        "1",
+        "--to",
+        "20",
+        "--step",
+        "0.25",
+        "--csv",
+        csv_arg,
+        "--plot",
+        svg_arg,
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "frequency_hz,apparent_mass_kg,apparent_mass_phase_deg,normalised_apparent_mass,\
+         transmissibility,transmissibility_phase_deg"
+    );
+    let model = SpineModel::paper();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 77);
+    for row in &rows {
+        // Shortest exact decimals: the values round-trip to the library's bits.
+        let r = frequency::response(&model, row[0]).unwrap();
+        assert_eq!(row[1], r.apparent_mass.norm());
+        assert_eq!(row[2], phase_degrees(r.apparent_mass));
+        assert_eq!(row[4], r.transmissibility.norm());
+        assert_eq!(row[5], phase_degrees(r.transmissibility));
+    }
+    let figure = std::fs::read_to_string(&svg).unwrap();
+    assert_well_formed(&figure, &svg);
+    for label in [
+        "normalised apparent mass",
+        "Fairley",
+        "people, 4 Hz",
+        "people, 6 Hz",
+    ] {
+        assert!(figure.contains(label), "{label} missing from the figure");
+    }
+}
+
+#[test]
+fn frequency_response_refuses_what_has_none() {
+    for args in [
+        &["frequency-response", "--separation"][..],
+        &["frequency-response", "--from", "5", "--to", "1"],
+        &["frequency-response", "--points", "20", "--from", "0"],
+        &["frequency-response", "--step", "0"],
+        &["frequency-response", "--step", "1", "--points", "3"],
+    ] {
+        let out = run(args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
 }
 
 #[test]

@@ -321,7 +321,7 @@ pub fn report(scenario: &Scenario, history: &History) -> String {
 }
 
 /// A value in its shortest exact decimal form: the CSV round-trips to the same f64.
-fn exact(v: f64) -> String {
+pub(super) fn exact(v: f64) -> String {
     if v != 0.0 && !(1e-5..1e15).contains(&v.abs()) {
         format!("{v:e}")
     } else {

@@ -5,6 +5,7 @@
 
 mod critical;
 mod eject;
+mod frequency;
 mod modes;
 mod plots;
 mod scenario;
@@ -43,6 +44,10 @@ pub enum Command {
     CriticalTime(CriticalTimeArgs),
     /// Natural frequencies, modal damping ratios and (optionally) mode shapes of the model.
     Modes(ModesArgs),
+    /// Seated apparent mass and seat-to-head transmissibility in vertical vibration (magnitude
+    /// and phase, 0.5 to 30 Hz by default): a table, and optionally a CSV file and a figure
+    /// against the measured human range.
+    FrequencyResponse(FrequencyResponseArgs),
     /// Print the built-in subject (the paper's Tables I and II) as TOML: a template for a
     /// `--subject` file.
     Subject(SubjectArgs),
@@ -313,6 +318,48 @@ pub struct ModesArgs {
 }
 
 #[derive(Debug, Clone, Args)]
+pub struct FrequencyResponseArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Lowest frequency (Hz); above 0 with --points
+    #[arg(
+        long,
+        value_name = "HZ",
+        default_value_t = 0.5,
+        allow_negative_numbers = true
+    )]
+    pub from: f64,
+    /// Highest frequency (Hz)
+    #[arg(
+        long,
+        value_name = "HZ",
+        default_value_t = 30.0,
+        allow_negative_numbers = true
+    )]
+    pub to: f64,
+    /// Frequency step (Hz) [default: 0.5]
+    #[arg(
+        long,
+        value_name = "HZ",
+        allow_negative_numbers = true,
+        conflicts_with = "points"
+    )]
+    pub step: Option<f64>,
+    /// N frequencies from --from to --to, equally spaced on a logarithmic scale, instead of
+    /// --step
+    #[arg(long, value_name = "N")]
+    pub points: Option<usize>,
+    /// Write the table as CSV: frequency_hz, apparent_mass_kg, apparent_mass_phase_deg,
+    /// normalised_apparent_mass, transmissibility, transmissibility_phase_deg
+    #[arg(long, value_name = "FILE", help_heading = "Output")]
+    pub csv: Option<PathBuf>,
+    /// Draw magnitude and phase against frequency, with the measured range of seated people, as
+    /// an SVG file
+    #[arg(long, value_name = "FILE.svg", help_heading = "Output")]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Args)]
 pub struct SubjectArgs {
     /// Print JSON instead of TOML
     #[arg(long)]
@@ -398,6 +445,7 @@ pub fn run(cli: Cli) -> CliResult<String> {
         Command::Eject(args) => eject::run(&args),
         Command::CriticalTime(args) => critical::run(&args),
         Command::Modes(args) => modes::run(&args),
+        Command::FrequencyResponse(args) => frequency::run(&args),
         Command::Subject(args) => {
             let subject = spine_ejection::Subject::paper();
             Ok(if args.json {

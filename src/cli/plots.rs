@@ -9,7 +9,9 @@
 //!   that body, not the load its spine carries;
 //! - `disc_force.svg`: the axial force in every disc, by region, with each disc's peak: the
 //!   load the spine carries, which Fig. 6 is not;
-//! - `seat_pulse_dri.svg`: the run's seat and head acceleration, and the DRI.
+//! - `seat_pulse_dri.svg`: the run's seat and head acceleration, and the DRI;
+//! - `frequency-response --plot FILE.svg`: the apparent mass and transmissibility against
+//!   frequency, with the measured resonance frequencies of seated people.
 
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -476,4 +478,104 @@ pub fn run(args: &PlotsArgs) -> CliResult<String> {
         out.push_str(&format!("  {}\n", f.display()));
     }
     Ok(out)
+}
+
+/// The measured resonance frequencies of seated people's apparent mass that
+/// `validation/seated_vibration_resonance.csv` marks verified: (frequency (Hz), condition).
+fn measured_resonances() -> Vec<(f64, String)> {
+    include_str!("../../validation/seated_vibration_resonance.csv")
+        .lines()
+        .filter(|line| !line.starts_with('#'))
+        .filter_map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            match cells.as_slice() {
+                ["apparent_mass_resonance", condition, f, .., "verified"] => {
+                    Some((f.parse().ok()?, condition.to_string()))
+                }
+                _ => None,
+            }
+        })
+        .collect()
+}
+
+/// `frequency-response --plot`: the normalised apparent mass, its phase and the seat-to-head
+/// transmissibility against frequency, with the measured resonance frequencies of seated people
+/// as vertical dashed lines.
+pub(super) fn frequency_response(
+    path: &Path,
+    responses: &[spine_ejection::frequency::Response],
+    static_mass: f64,
+) -> DrawResult<()> {
+    use spine_ejection::frequency::phase_degrees;
+    let line = |value: &dyn Fn(&spine_ejection::frequency::Response) -> f64| -> Vec<(f64, f64)> {
+        responses
+            .iter()
+            .map(|r| (r.frequency_hz, value(r)))
+            .collect()
+    };
+    let normalised = line(&|r| r.apparent_mass.norm() / static_mass);
+    let transmissibility = line(&|r| r.transmissibility.norm());
+    let phases = [
+        Series::new(
+            "apparent mass",
+            line(&|r| phase_degrees(r.apparent_mass)),
+            0,
+        ),
+        Series::new(
+            "transmissibility",
+            line(&|r| phase_degrees(r.transmissibility)),
+            1,
+        ),
+    ];
+    // A measured resonance as a vertical line spanning the panel's values.
+    let marks = |values: &[(f64, f64)]| -> Vec<Series> {
+        let (low, high) = values
+            .iter()
+            .fold((0.0f64, 0.0f64), |(lo, hi), &(_, v)| (lo.min(v), hi.max(v)));
+        measured_resonances()
+            .into_iter()
+            .enumerate()
+            .map(|(k, (f, condition))| {
+                Series::new(
+                    format!("people, {f} Hz ({condition})"),
+                    vec![(f, low), (f, high)],
+                    0,
+                )
+                .dashed(PALETTE[(k + 10) % PALETTE.len()])
+            })
+            .collect()
+    };
+    let mut magnitude = vec![Series::new("model |M|/M(0)", normalised.clone(), 0)];
+    magnitude.extend(marks(&normalised));
+    let mut seat_to_head = vec![Series::new("model |T|", transmissibility.clone(), 1)];
+    seat_to_head.extend(marks(&transmissibility));
+    let panels = [
+        Panel {
+            title: format!(
+                "(a) normalised apparent mass, M(0) = {static_mass:.2} kg; dashed: measured \
+                 resonance of seated people (Fairley & Griffin 1989)"
+            ),
+            x_label: "frequency (Hz)".into(),
+            y_label: "|M|/M(0)".into(),
+            series: magnitude,
+        },
+        Panel {
+            title: "(b) phase against the seat acceleration".into(),
+            x_label: "frequency (Hz)".into(),
+            y_label: "phase (deg)".into(),
+            series: phases.into(),
+        },
+        Panel {
+            title: "(c) seat-to-head transmissibility of the absolute accelerations".into(),
+            x_label: "frequency (Hz)".into(),
+            y_label: "|T|".into(),
+            series: seat_to_head,
+        },
+    ];
+    write_figure(
+        path,
+        "Frequency response in vertical vibration",
+        330,
+        &panels,
+    )
 }
