@@ -19,6 +19,17 @@ use crate::Error;
 use crate::model::SpineModel;
 use crate::outputs::Outputs;
 
+/// The columns of a frequency-response table (the CLI's `--csv`, the Python package's
+/// DataFrame): frequency (Hz), |M| (kg), phase of M (deg), |M|/M(0), |T|, phase of T (deg).
+pub const COLUMNS: [&str; 6] = [
+    "frequency_hz",
+    "apparent_mass_kg",
+    "apparent_mass_phase_deg",
+    "normalised_apparent_mass",
+    "transmissibility",
+    "transmissibility_phase_deg",
+];
+
 /// Most frequencies one call computes: far more than a figure needs, a bound on the work.
 pub const MAX_POINTS: usize = 100_000;
 
@@ -35,6 +46,18 @@ pub struct Response {
 }
 
 impl Response {
+    /// The row of [`COLUMNS`], with the apparent mass normalised by `static_mass`.
+    pub fn row(&self, static_mass: f64) -> [f64; 6] {
+        [
+            self.frequency_hz,
+            self.apparent_mass.norm(),
+            phase_degrees(self.apparent_mass),
+            self.apparent_mass.norm() / static_mass,
+            self.transmissibility.norm(),
+            phase_degrees(self.transmissibility),
+        ]
+    }
+
     /// The mechanical impedance F/v (N·s/m) at the seat: iω times the apparent mass, as
     /// v = A/(iω). Its real part is the power the seat puts into the body per unit of |v|²/2.
     pub fn impedance(&self) -> Complex<f64> {

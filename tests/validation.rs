@@ -966,3 +966,94 @@ fn dri_static_limit() {
         ),
     );
 }
+
+/// The frequency response against the measured resonance of seated people (section 9): where
+/// the apparent mass peaks, on the rigid seat and the linear cushion, for the three occupants,
+/// against the resonance frequencies `validation/seated_vibration_resonance.csv` holds as
+/// verified (Fairley & Griffin 1989: about 6 Hz at 0.25 m/s² r.m.s., 4 Hz at 2.0 m/s²).
+#[test]
+fn frequency_response_against_seated_people() {
+    use spine_ejection::frequency::{self, phase_degrees};
+    let measured: Vec<f64> = published("seated_vibration_resonance.csv")
+        .iter()
+        .filter(|row| row["quantity"] == "apparent_mass_resonance" && row["status"] == "verified")
+        .map(|row| number(row, "frequency_hz").expect("a resonance frequency"))
+        .collect();
+    assert_eq!(measured.len(), 2, "{measured:?}");
+    let highest = measured.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let lowest = measured.iter().copied().fold(f64::INFINITY, f64::min);
+    let grid = frequency::evenly_spaced(0.5, 30.0, 0.01).unwrap();
+    let mut rows = Vec::new();
+    let mut peaks = Vec::new();
+    for seat in [Seat::Rigid, CUSHION] {
+        for occupant in occupants() {
+            let model = support::model(&occupant, seat, 0.0);
+            let static_mass = frequency::static_apparent_mass(&model).unwrap();
+            let responses = frequency::frequency_response(&model, &grid).unwrap();
+            let peak_of = |value: &dyn Fn(&frequency::Response) -> f64| {
+                responses
+                    .iter()
+                    .max_by(|a, b| value(a).total_cmp(&value(b)))
+                    .copied()
+                    .unwrap()
+            };
+            let m_peak = peak_of(&|r| r.apparent_mass.norm());
+            let t_peak = peak_of(&|r| r.transmissibility.norm());
+            let first_mode = model.modes();
+            peaks.push((seat, occupant.label, m_peak.frequency_hz));
+            rows.push(vec![
+                match seat {
+                    Seat::Rigid => "rigid".to_string(),
+                    _ => "linear cushion".to_string(),
+                },
+                occupant.label.to_string(),
+                fixed(static_mass, 2),
+                fixed(first_mode.frequencies_hz[0], 2),
+                fixed(first_mode.damping_ratios[0], 3),
+                fixed(m_peak.frequency_hz, 2),
+                fixed(m_peak.apparent_mass.norm() / static_mass, 3),
+                fixed(phase_degrees(m_peak.apparent_mass), 1),
+                fixed(t_peak.frequency_hz, 2),
+                fixed(t_peak.transmissibility.norm(), 3),
+                fixed(m_peak.frequency_hz / highest, 2),
+                fixed(m_peak.frequency_hz / lowest, 2),
+            ]);
+        }
+    }
+    // The claims of section 9. On the rigid seat every occupant's apparent mass peaks at least
+    // 1.35 times the highest resonance frequency measured in seated people (6 Hz, at the
+    // lowest vibration magnitude); on the linear cushion none peaks inside the measured band,
+    // the 95th-percentile man reaching its top edge. Every peak is at least 1.5 times the 4 Hz
+    // measured at 2.0 m/s² r.m.s.
+    for &(seat, label, f) in &peaks {
+        let bound = match seat {
+            Seat::Rigid => 1.35 * highest,
+            _ => highest - 0.01,
+        };
+        assert!(
+            f >= bound,
+            "{label} {seat:?}: peak at {f} Hz, below {bound} Hz"
+        );
+        assert!(f >= 1.5 * lowest, "{label} {seat:?}: peak at {f} Hz");
+    }
+    check_table(
+        "frequency-response",
+        &markdown(
+            &[
+                "seat",
+                "occupant",
+                "M(0) (kg)",
+                "first mode (Hz)",
+                "ζ₁",
+                "peak of abs M (Hz)",
+                "abs M / M(0) at peak",
+                "phase of M at peak (deg)",
+                "peak of abs T (Hz)",
+                "abs T at peak",
+                "peak / 6 Hz",
+                "peak / 4 Hz",
+            ],
+            &rows,
+        ),
+    );
+}

@@ -2,6 +2,9 @@
 
 - :func:`simulate` drives the model with a sampled seat acceleration and returns every FMU
   output at the sample times.
+- :func:`frequency_response` gives the seated apparent mass and the seat-to-head
+  transmissibility in vertical vibration (the CLI's ``spine-ejection frequency-response``) as
+  a pandas DataFrame.
 - :func:`sweep` runs a design study (the CLI's ``spine-ejection sweep`` spec, as a dict or a
   TOML file) and returns the CLI's results table as a pandas DataFrame; with a
   ``dask.distributed`` client the runs are split into partitions executed on the cluster's
@@ -23,7 +26,7 @@ import numpy as np
 
 from . import _native
 
-__all__ = ["simulate", "sweep", "run_partition", "PARAMETERS"]
+__all__ = ["simulate", "frequency_response", "sweep", "run_partition", "PARAMETERS"]
 
 Spec = Union[Mapping[str, Any], str, "os.PathLike[str]"]
 
@@ -109,6 +112,50 @@ def simulate(times: Any, seat_acceleration: Any, **parameters: Any) -> dict[str,
         raise ValueError("`times` and `seat_acceleration` must be one-dimensional")
     text = json.dumps(_plain(parameters, ""))
     return dict(_native.simulate(t, a, text, os.getcwd()))
+
+
+def frequency_response(
+    frequencies: Any = None,
+    *,
+    start: float = 0.5,
+    stop: float = 30.0,
+    step: float = 0.5,
+    points: int | None = None,
+    **parameters: Any,
+):
+    """The frequency response of the linear model in vertical vibration, exactly (the CLI's
+    ``spine-ejection frequency-response``).
+
+    Args:
+        frequencies: the frequencies (Hz, finite, not negative); by default every ``step``
+            from ``start`` to ``stop``, or ``points`` of them equally spaced on a logarithmic
+            scale (``start`` above 0).
+        **parameters: FMU parameters by name, as for :func:`simulate` (``cushion=True``,
+            ``**{"occupant.mass": 90}``, ...). Gravity does not enter; the cushion's
+            separation and bottoming, not being linear, are refused.
+
+    Returns:
+        A pandas DataFrame, one row per frequency, with the columns of the CLI's ``--csv``:
+        ``frequency_hz``, ``apparent_mass_kg`` (seat force over seat acceleration),
+        ``apparent_mass_phase_deg``, ``normalised_apparent_mass`` (over its static limit, the
+        occupant's modelled mass), ``transmissibility`` (absolute head over seat
+        acceleration) and ``transmissibility_phase_deg``.
+
+    Raises:
+        ValueError: a bad frequency or grid, or a parameter as for :func:`simulate`.
+    """
+    import pandas as pd
+
+    grid = None
+    if frequencies is not None:
+        grid = np.ascontiguousarray(frequencies, dtype=np.float64)
+        if grid.ndim != 1:
+            raise ValueError("`frequencies` must be one-dimensional")
+    text = json.dumps(_plain(parameters, ""))
+    columns = _native.frequency_response(
+        grid, float(start), float(stop), float(step), points, text, os.getcwd()
+    )
+    return pd.DataFrame(dict(columns))
 
 
 def _parameter_list() -> str:

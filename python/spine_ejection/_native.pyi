@@ -10,6 +10,16 @@ def simulate(
     base: str,
 ) -> dict[str, npt.NDArray[np.float64]]: ...
 
+def frequency_response(
+    frequencies: npt.NDArray[np.float64] | None,
+    start: float,
+    stop: float,
+    step: float,
+    points: int | None,
+    parameters_json: str,
+    base: str,
+) -> dict[str, npt.NDArray[np.float64]]: ...
+
 def parameters() -> list[tuple[str, str, str, float, float | None, float | None, str]]: ...
 
 class NativeStudy:

@@ -1,6 +1,6 @@
 //! The native half of the `spine_ejection` Python package (`spine_ejection._native`): one
-//! simulation from a sampled input, and the runs of a design study by index range, the same
-//! code the CLI's `sweep` runs. The Python half (python/spine_ejection) adds pandas and Dask.
+//! simulation from a sampled input, the frequency response (the CLI's `frequency-response`),
+//! and the runs of a design study by index range, the same code the CLI's `sweep` runs. The Python half (python/spine_ejection) adds pandas and Dask.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -12,7 +12,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use spine_ejection::Quantity;
-use spine_ejection::study::runner::simulate_samples_cancellable;
+use spine_ejection::frequency;
+use spine_ejection::study::runner::{parameters_of_table, simulate_samples_cancellable};
 use spine_ejection::study::{ColumnKind, Spec, Study};
 
 fn value_error(e: spine_ejection::Error) -> PyErr {
@@ -128,6 +129,44 @@ fn simulate<'py>(
     Ok(result)
 }
 
+/// frequency_response(frequencies, start, stop, step, points, parameters_json, base) -> dict of
+/// numpy arrays, one per column of `frequency::COLUMNS`: at `frequencies` if given, else
+/// `points` log-spaced ones or every `step` from `start` to `stop` (Hz), as the CLI's
+/// `--points` and `--step`.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (frequencies, start, stop, step, points, parameters_json, base))]
+fn frequency_response<'py>(
+    py: Python<'py>,
+    frequencies: Option<PyReadonlyArray1<'py, f64>>,
+    start: f64,
+    stop: f64,
+    step: f64,
+    points: Option<usize>,
+    parameters_json: &str,
+    base: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let parameters: toml::Table = serde_json::from_str(parameters_json)
+        .map_err(|e| PyValueError::new_err(format!("parameters: {e}")))?;
+    let grid = match (frequencies, points) {
+        (Some(f), _) => f.as_slice()?.to_vec(),
+        (None, Some(points)) => frequency::log_spaced(start, stop, points).map_err(value_error)?,
+        (None, None) => frequency::evenly_spaced(start, stop, step).map_err(value_error)?,
+    };
+    let model = parameters_of_table(&parameters, Path::new(base))
+        .and_then(|p| p.model())
+        .map_err(value_error)?;
+    let responses = frequency::frequency_response(&model, &grid).map_err(value_error)?;
+    let static_mass = frequency::static_apparent_mass(&model).map_err(value_error)?;
+    let rows: Vec<[f64; 6]> = responses.iter().map(|r| r.row(static_mass)).collect();
+    let result = PyDict::new(py);
+    for (k, name) in frequency::COLUMNS.iter().enumerate() {
+        let column: Vec<f64> = rows.iter().map(|row| row[k]).collect();
+        result.set_item(*name, column.into_pyarray(py))?;
+    }
+    Ok(result)
+}
+
 /// `columns` (one per quantity, empty, with room for every sample) filled from `outputs` block
 /// by block of samples, so that a block's outputs stay in cache while every column takes its
 /// values; it stops early once `cancel` is set (the caller then keeps nothing).
@@ -154,7 +193,15 @@ fn fill_columns(
 /// each); type is "float", "int" or "bool", min and max are None without a range.
 #[pyfunction]
 #[allow(clippy::type_complexity)]
-fn parameters() -> Vec<(String, &'static str, &'static str, f64, Option<f64>, Option<f64>, String)> {
+fn parameters() -> Vec<(
+    String,
+    &'static str,
+    &'static str,
+    f64,
+    Option<f64>,
+    Option<f64>,
+    String,
+)> {
     use spine_ejection::parameter::{Parameter, Value};
     Parameter::all()
         .map(|p| {
@@ -260,6 +307,7 @@ impl NativeStudy {
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(frequency_response, m)?)?;
     m.add_function(wrap_pyfunction!(parameters, m)?)?;
     m.add_class::<NativeStudy>()?;
     Ok(())

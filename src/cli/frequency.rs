@@ -5,22 +5,12 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::Path;
 
-use spine_ejection::frequency::{self, Response, phase_degrees};
+use spine_ejection::frequency::{self, COLUMNS, Response, phase_degrees};
 
 use super::eject::exact;
 use super::scenario::Scenario;
 use super::table::Table;
 use super::{CliError, CliResult, FrequencyResponseArgs, plots};
-
-/// The CSV's columns, also those of the Python package's DataFrame.
-pub const COLUMNS: [&str; 6] = [
-    "frequency_hz",
-    "apparent_mass_kg",
-    "apparent_mass_phase_deg",
-    "normalised_apparent_mass",
-    "transmissibility",
-    "transmissibility_phase_deg",
-];
 
 /// Frequency step when neither --step nor --points is given (Hz).
 const DEFAULT_STEP: f64 = 0.5;
@@ -105,15 +95,7 @@ fn write_csv(path: &Path, responses: &[Response], static_mass: f64) -> CliResult
     let mut w = std::io::BufWriter::new(file);
     writeln!(w, "{}", COLUMNS.join(",")).map_err(io_error)?;
     for r in responses {
-        let values = [
-            r.frequency_hz,
-            r.apparent_mass.norm(),
-            phase_degrees(r.apparent_mass),
-            r.apparent_mass.norm() / static_mass,
-            r.transmissibility.norm(),
-            phase_degrees(r.transmissibility),
-        ];
-        let line: Vec<String> = values.iter().map(|v| exact(*v)).collect();
+        let line: Vec<String> = r.row(static_mass).iter().map(|v| exact(*v)).collect();
         writeln!(w, "{}", line.join(",")).map_err(io_error)?;
     }
     w.flush().map_err(io_error)

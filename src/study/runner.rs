@@ -482,6 +482,33 @@ pub fn simulate_samples_cancellable(
             seat_acceleration[i], SEAT_ACCELERATION.max
         )));
     }
+    let mut simulation = parameters_of_table(parameters, base)?.simulation()?;
+    let mut outputs = Vec::new();
+    outputs.try_reserve_exact(times.len()).map_err(|_| {
+        Error::InvalidInput(format!(
+            "`times`: not enough memory for the outputs of {} samples",
+            times.len()
+        ))
+    })?;
+    outputs.push(simulation.outputs(seat_acceleration[0]));
+    for i in 1..times.len() {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(Error::InvalidInput(format!("cancelled at sample {i}")));
+        }
+        let h = times[i] - times[i - 1];
+        if h > 0.0 {
+            simulation.advance(h, seat_acceleration[i - 1], seat_acceleration[i])?;
+        }
+        outputs.push(simulation.outputs(seat_acceleration[i]));
+    }
+    let with_cushion = simulation.model().options().cushion.is_some();
+    Ok((Quantity::all(with_cushion), outputs))
+}
+
+/// The model's parameters from `parameters` (FMU parameter names, `solver`, `subject` and
+/// `subject_mass`, one value each), a subject file relative to `base`: what
+/// [`simulate_samples_cancellable`] and the frequency response of the Python package run.
+pub fn parameters_of_table(parameters: &Table, base: &Path) -> Result<Parameters, Error> {
     let mut table = Table::new();
     let mut factors = Table::new();
     table.insert("runs".into(), Value::String("grid".into()));
@@ -517,26 +544,5 @@ pub fn simulate_samples_cancellable(
     table.insert("factors".into(), Value::Table(factors));
     let study = Study::new(Spec::from_table(&table, base)?)?;
     let levels = study.spec.levels_of_run(0)?;
-    let case = study.case(&levels)?;
-    let mut simulation = case.parameters.simulation()?;
-    let mut outputs = Vec::new();
-    outputs.try_reserve_exact(times.len()).map_err(|_| {
-        Error::InvalidInput(format!(
-            "`times`: not enough memory for the outputs of {} samples",
-            times.len()
-        ))
-    })?;
-    outputs.push(simulation.outputs(seat_acceleration[0]));
-    for i in 1..times.len() {
-        if cancel.load(Ordering::Relaxed) {
-            return Err(Error::InvalidInput(format!("cancelled at sample {i}")));
-        }
-        let h = times[i] - times[i - 1];
-        if h > 0.0 {
-            simulation.advance(h, seat_acceleration[i - 1], seat_acceleration[i])?;
-        }
-        outputs.push(simulation.outputs(seat_acceleration[i]));
-    }
-    let with_cushion = simulation.model().options().cushion.is_some();
-    Ok((Quantity::all(with_cushion), outputs))
+    Ok(study.case(&levels)?.parameters)
 }
