@@ -231,7 +231,7 @@ impl RiskPeak {
 
     /// How many equal pieces a step of `h` is cut into when it needs states inside: a power of
     /// two making each at most [`REFINED_PIECE`], at most [`MAX_PIECES`] (longer pieces beyond
-    /// steps of 6.4 ms). A step longer than `trusted` (see [`track_risk`]) is cut finer, into
+    /// steps of 6.4 ms). A step longer than `trusted` (see `track_risk`) is cut finer, into
     /// pieces of at most `trusted`/8, up to [`MAX_FAST_PIECES`].
     pub fn pieces(h: f64, trusted: f64) -> usize {
         let wanted = (h / REFINED_PIECE).ceil();
