@@ -518,7 +518,11 @@ impl Outputs {
             risk_level: None,
             dri_injury_probability: 0.0,
         };
-        Self::evaluate_with_gravity(model, dx, dv, da, 0.0, &running)
+        let mut change = Self::evaluate_with_gravity(model, dx, dv, da, 0.0, &running);
+        // A level index changes in jumps, never by a small change of the state: its change is
+        // 0 (the index −1 of "no level" is a value, not a change).
+        change.risk_level = 0.0;
+        change
     }
 
     /// The change of the outputs for a change (dx, dv, da, dδ) of the state and input at the
