@@ -406,6 +406,11 @@ class ContactSpine:
             if regime == AIRBORNE:
                 gen[2 * n - 1, n - 1] += kc / m
                 gen[2 * n - 1, 2 * n - 1] += cc / m
+                # Nothing ties the airborne occupant to the seat: alpha*M damps the velocities
+                # relative to its centre of mass, C = alpha*(M - m m^T / sum m) + beta*K, so
+                # every body's acceleration gains alpha * (m^T v) / sum m.
+                masses = np.asarray(subject.masses, dtype=float)
+                gen[n:2 * n, n:2 * n] += subject.alpha * masses[None, :] / masses.sum()
             elif regime == BOTTOMED and bottoming:
                 b, kb = bottoming
                 gen[2 * n - 1, n - 1] -= kb / m

@@ -59,9 +59,11 @@ def test_scaled_occupant_on_the_cushion_equals_the_cli(tmp_path):
 
 def test_static_limit_is_the_paper_subjects_mass():
     # The paper's Table I masses sum to 47.248 kg.
+    # At 1 mHz the dynamics move them by about (1 mHz / 9 Hz)^2, 1e-8.
     result = spine_ejection.frequency_response([0.0, 1e-3])
-    assert np.allclose(result["apparent_mass_kg"], 47.248, rtol=1e-9, atol=0)
-    assert np.allclose(result["transmissibility"], 1.0, rtol=1e-9, atol=0)
+    assert np.allclose(result["apparent_mass_kg"], 47.248, rtol=1e-6, atol=0)
+    assert np.allclose(result["transmissibility"], 1.0, rtol=1e-6, atol=0)
+    assert result["apparent_mass_kg"][0] == pytest.approx(47.248, rel=1e-12)
     assert np.abs(result["apparent_mass_phase_deg"]).max() < 1e-3
 
 

@@ -31,9 +31,11 @@ RTOL_SOLVER = 1e-8
 # rtol 1e-10: the difference is the solver's error.
 ME_AGREEMENT = 100 * RTOL_SOLVER
 # Co-Simulation (the exact solver, switches inside the step) against the reference for its
-# input: measured 1.1e-11 (L5_S1.force), the rounding of the two matrix-exponential solutions
-# over 800 steps (the reference walks each step in 64 products).
-CS_AGREEMENT = 1e-10
+# input: measured 2.0e-10 (cushion.force), the rounding of the two matrix-exponential solutions
+# over 800 steps (the reference walks each step in 64 products) and of their switch instants.
+# It was 1.1e-11 (L5_S1.force) while the αM term tied the airborne occupant to the seat; free
+# of it, the occupant lands harder, where the force is most sensitive to the landing instant.
+CS_AGREEMENT = 1e-9
 
 STOP = 0.8
 INTERVAL = 1e-3
