@@ -173,6 +173,49 @@ pub fn centre_of_mass_velocity(masses: &[f64], v: &[f64]) -> f64 {
     momentum / masses.iter().sum::<f64>()
 }
 
+/// How stiff the model is for an explicit integrator: what a Model Exchange importer's fixed
+/// step must respect.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExplicitLimit {
+    /// The stiffest rate (1/s): the largest eigenvalue magnitude |λ| of the state matrix, over
+    /// the regimes of the cushion's contact law.
+    pub rate: f64,
+    /// The longest step (s) forward Euler is stable at: the least 2·(−Re λ)/|λ|² over the
+    /// eigenvalues λ ≠ 0 (|1 + hλ| ≤ 1), which is 2/|λ| for a real one; 0 when a mode has no
+    /// damping (then no step is stable).
+    pub euler_step: f64,
+}
+
+/// The [`ExplicitLimit`] of `model`, from the eigenvalues of its state matrix in each regime
+/// of its contact law: the regimes' own systems ([`ContactIntegrator`]), so that airborne the
+/// αM term damps against the centre of mass there too; the state matrix alone on the rigid
+/// seat and the linear cushion (or if the contact's systems cannot be set up).
+pub fn explicit_limit(model: &SpineModel) -> ExplicitLimit {
+    let n = model.dof();
+    let matrices: Vec<DMatrix<f64>> = match ContactIntegrator::new(model, model.options().contact) {
+        // The generators in z = (σx, ẋ): similar to the state matrix of (x, ẋ), the same
+        // eigenvalues.
+        Ok(contact) => contact
+            .systems
+            .iter()
+            .flatten()
+            .map(|s| s.generator.view((0, 0), (2 * n, 2 * n)).into_owned())
+            .collect(),
+        Err(_) => vec![model.state_space().0],
+    };
+    let eigenvalues: Vec<_> = matrices
+        .iter()
+        .flat_map(|a| a.complex_eigenvalues().iter().copied().collect::<Vec<_>>())
+        .collect();
+    let rate = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let euler_step = eigenvalues
+        .iter()
+        .filter(|l| l.norm() > 1e-9 * rate)
+        .map(|l| (2.0 * -l.re / l.norm_sqr()).max(0.0))
+        .fold(f64::INFINITY, f64::min);
+    ExplicitLimit { rate, euler_step }
+}
+
 /// The regime of the cushion, each a linear time-invariant system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Regime {

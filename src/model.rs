@@ -331,19 +331,6 @@ impl SpineModel {
     }
 }
 
-/// How stiff the model is for an explicit integrator: what a Model Exchange importer's fixed
-/// step must respect.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExplicitLimit {
-    /// The stiffest rate (1/s): the largest eigenvalue magnitude |λ| of the state matrix, over
-    /// the regimes of the cushion's contact law.
-    pub rate: f64,
-    /// The longest step (s) forward Euler is stable at: the least 2·(−Re λ)/|λ|² over the
-    /// eigenvalues λ ≠ 0 (|1 + hλ| ≤ 1), which is 2/|λ| for a real one; 0 when a mode has no
-    /// damping (then no step is stable).
-    pub euler_step: f64,
-}
-
 /// A disc compressed or stretched by more than this (m) is past any motion of a spine: a disc
 /// is about 1 cm tall and the seated spine from head to pelvis about 0.6 m.
 pub const IMPOSSIBLE_COMPRESSION: f64 = 1.0;
@@ -373,40 +360,6 @@ pub struct PastBound {
 }
 
 impl SpineModel {
-    /// The model's [`ExplicitLimit`], from the eigenvalues of its state matrix in each regime
-    /// of the contact law (in contact; bottomed, with k_bottom on the pelvis; airborne, without
-    /// the cushion).
-    pub fn explicit_limit(&self) -> ExplicitLimit {
-        let n = self.dof();
-        let (a, _) = self.state_space();
-        let mut matrices = vec![a.clone()];
-        if let Some(cushion) = self.options.cushion {
-            let (pelvis, m) = (n - 1, self.mass[n - 1]);
-            if let Some(b) = self.options.contact.bottoming {
-                let mut bottomed = a.clone();
-                bottomed[(n + pelvis, pelvis)] -= b.stiffness / m;
-                matrices.push(bottomed);
-            }
-            if self.options.contact.separation {
-                let mut airborne = a;
-                airborne[(n + pelvis, pelvis)] += cushion.stiffness / m;
-                airborne[(n + pelvis, n + pelvis)] += cushion.damping / m;
-                matrices.push(airborne);
-            }
-        }
-        let eigenvalues: Vec<_> = matrices
-            .iter()
-            .flat_map(|a| a.complex_eigenvalues().iter().copied().collect::<Vec<_>>())
-            .collect();
-        let rate = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
-        let euler_step = eigenvalues
-            .iter()
-            .filter(|l| l.norm() > 1e-9 * rate)
-            .map(|l| (2.0 * -l.re / l.norm_sqr()).max(0.0))
-            .fold(f64::INFINITY, f64::min);
-        ExplicitLimit { rate, euler_step }
-    }
-
     /// The largest compression (or stretch, m) and compression rate (m/s) disc `j` may show
     /// before its state is taken as a diverged integration: [`IMPOSSIBLE_COMPRESSION`] and
     /// [`IMPOSSIBLE_COMPRESSION_RATE`], or [`STATIC_MARGIN`] times its static compression under

@@ -2,9 +2,9 @@
 //! and continuous-time modes, the DRI peak over accepted steps, and the directional and adjoint
 //! derivatives (and Co-Simulation's output derivatives) from the model's linear structure.
 
+use crate::contact::{ExplicitLimit, explicit_limit};
 use crate::dri::{dri_derivative, hermite_peak};
 use crate::levels::DISC_NAMES;
-use crate::model::ExplicitLimit;
 use crate::outputs::{Outputs, Quantity, injury_probability_slope};
 use crate::risk::RiskPeak;
 use crate::simulation::State;
@@ -232,7 +232,7 @@ impl<S: LogSink> Instance<S> {
         } else {
             ("compression", "m")
         };
-        let ExplicitLimit { rate, euler_step } = model.explicit_limit();
+        let ExplicitLimit { rate, euler_step } = explicit_limit(model);
         let euler = if euler_step > 0.0 {
             format!("forward Euler is stable only below {euler_step:.1e} s")
         } else {
