@@ -91,18 +91,7 @@ pub fn relative_amplitudes(
 
 /// The response of `model` at `frequency_hz` (finite, ≥ 0; 0 is the static limit).
 pub fn response(model: &SpineModel, frequency_hz: f64) -> Result<Response, Error> {
-    check_linear(model)?;
-    if !(frequency_hz.is_finite() && frequency_hz >= 0.0) {
-        return Err(Error::InvalidParameter(format!(
-            "a frequency must be finite and non-negative, got {frequency_hz:?} Hz"
-        )));
-    }
-    Ok(response_unchecked(
-        model,
-        &model.stiffness_matrix(),
-        &model.damping_matrix(),
-        frequency_hz,
-    ))
+    Ok(frequency_response(model, &[frequency_hz])?[0])
 }
 
 /// The responses of `model` at each of `frequencies_hz`.
