@@ -62,12 +62,19 @@ fn an_error_leaves_the_adjoint_and_directional_outputs_untouched() {
     assert_eq!(out, [42.0]);
 }
 
-#[test]
-fn a_call_refused_after_an_error_names_that_error() {
+/// An FMI 3.0 Co-Simulation instance in Terminated by an error (a set of the unknown value
+/// reference 1000000), its messages cleared.
+fn terminated_by_an_error() -> Fmu3 {
     let fmu3 = Fmu3::new(false);
     fmu3.initialize();
     assert_eq!(fmu3.set(1_000_000, 1.0), fmi3Error);
     fmu3.clear_messages();
+    fmu3
+}
+
+#[test]
+fn a_call_refused_after_an_error_names_that_error() {
+    let fmu3 = terminated_by_an_error();
     assert_eq!(fmu3.step(0.0, H).0, fmi3Error);
     let errors = fmu3.errors();
     assert!(
@@ -83,10 +90,7 @@ fn a_call_refused_after_an_error_names_that_error() {
 /// it were allowed now, and names the state the instance is in.
 #[test]
 fn a_refusal_after_an_error_does_not_read_as_allowed() {
-    let fmu3 = Fmu3::new(false);
-    fmu3.initialize();
-    assert_eq!(fmu3.set(1_000_000, 1.0), fmi3Error);
-    fmu3.clear_messages();
+    let fmu3 = terminated_by_an_error();
     assert_eq!(fmu3.step(0.0, H).0, fmi3Error);
     let errors = fmu3.errors();
     assert!(
@@ -103,10 +107,7 @@ fn a_refusal_after_an_error_does_not_read_as_allowed() {
 /// fmi3Terminate is needed and naming the earlier error; fmi3FreeInstance then frees it.
 #[test]
 fn fmi3_terminate_after_an_error_says_it_is_not_needed() {
-    let fmu3 = Fmu3::new(false);
-    fmu3.initialize();
-    assert_eq!(fmu3.set(1_000_000, 1.0), fmi3Error);
-    fmu3.clear_messages();
+    let fmu3 = terminated_by_an_error();
     assert_eq!(unsafe { fmi3Terminate(fmu3.instance) }, fmi3Error);
     let errors = fmu3.errors();
     assert!(
